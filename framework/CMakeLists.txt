@@ -1,0 +1,28 @@
+# The host: plugin loader, YAML configuration, costmap node, pipeline, rendering, CLI.
+add_library(hanav_framework STATIC
+  core/diagnostics.cpp
+  core/log.cpp
+  plugin_host/abi_check.cpp
+  plugin_host/plugin_registry.cpp
+  config/yaml_file.cpp
+  config/param_validation.cpp
+  config/robot_profile.cpp
+  config/node_schemas.cpp
+  config/pipeline.cpp
+  costmap/layered_costmap.cpp
+  pipeline/pipeline.cpp
+  render/png.cpp
+  render/map_svg.cpp)
+target_include_directories(hanav_framework PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hanav_framework PUBLIC hanav::interfaces yaml-cpp fmt::fmt ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_compile_definitions(hanav_framework PRIVATE
+  HANAV_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  HANAV_BUILD_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}"
+  HANAV_PLUGIN_INSTALL_RELATIVE="${HANAV_PLUGIN_INSTALL_DIR}"
+  HANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  HANAV_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hanav/configs")
+
+add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp)
+target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS hanav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hanav/configs)

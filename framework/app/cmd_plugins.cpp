@@ -1,0 +1,77 @@
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/app/commands.hpp"
+#include "framework/config/param_validation.hpp"
+#include "framework/core/log.hpp"
+
+namespace hanav::framework::app {
+
+bool load_plugins(const GlobalOptions& options, PluginRegistry& registry) {
+  const auto problems = registry.load_search_path(PluginSearchPath::standard(options.plugin_path));
+  for (const Status& s : problems) log::error("{}", s.message());
+  return problems.empty();
+}
+
+namespace {
+
+nlohmann::json param_json(const ParamSpec& spec) {
+  nlohmann::json j{{"name", spec.name}, {"type", to_string(spec.type)}, {"unit", spec.units},
+                   {"description", spec.description}, {"required", !spec.default_value.has_value()}};
+  j["default"] = spec.default_value ? nlohmann::json(format_param_value(*spec.default_value)) : nlohmann::json(nullptr);
+  j["min"] = spec.min ? nlohmann::json(*spec.min) : nlohmann::json(nullptr);
+  j["max"] = spec.max ? nlohmann::json(*spec.max) : nlohmann::json(nullptr);
+  if (!spec.choices.empty()) j["choices"] = spec.choices;
+  return j;
+}
+
+std::string range_text(const ParamSpec& spec) {
+  if (!spec.choices.empty()) return fmt::format("{{{}}}", fmt::join(spec.choices, "|"));
+  if (spec.min && spec.max) return fmt::format("[{}, {}]", *spec.min, *spec.max);
+  if (spec.min) return fmt::format(">= {}", *spec.min);
+  if (spec.max) return fmt::format("<= {}", *spec.max);
+  return "";
+}
+
+}  // namespace
+
+int run_plugins(const GlobalOptions& options, bool json) {
+  PluginRegistry registry;
+  const bool ok = load_plugins(options, registry);
+  const auto plugins = registry.list();
+  if (json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto* p : plugins) {
+      nlohmann::json params = nlohmann::json::array();
+      for (const auto& spec : p->descriptor.schema.specs()) params.push_back(param_json(spec));
+      out.push_back({{"kind", to_string(p->descriptor.kind)},
+                     {"name", p->descriptor.name},
+                     {"version", p->descriptor.version},
+                     {"summary", p->descriptor.summary},
+                     {"library", p->library_path.string()},
+                     {"parameters", params}});
+    }
+    fmt::print("{}\n", out.dump(2));
+  } else {
+    if (plugins.empty()) fmt::print(stderr, "no plugins found (search path: --plugin-path, HANAV_PLUGIN_PATH, defaults)\n");
+    for (const auto* p : plugins) {
+      fmt::print(stderr, "{:<15} {:<22} {:<7} {}\n", to_string(p->descriptor.kind), p->descriptor.name,
+                 p->descriptor.version, p->library_path.string());
+      fmt::print(stderr, "    {}\n", p->descriptor.summary);
+      for (const auto& spec : p->descriptor.schema.specs()) {
+        fmt::print(stderr, "    {:<28} {:<11} {:<10} {:<6} {:<16} {}\n", spec.name, to_string(spec.type),
+                   spec.default_value ? format_param_value(*spec.default_value) : std::string("(required)"), spec.units,
+                   range_text(spec), spec.description);
+      }
+    }
+  }
+  return ok ? 0 : 1;
+}
+
+int run_not_yet(const std::string& command, const std::string& arrives_with) {
+  log::error("`hanav {}` is not available yet: it arrives with {}. Nothing was run.", command, arrives_with);
+  return 2;
+}
+
+}  // namespace hanav::framework::app

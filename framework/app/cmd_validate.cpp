@@ -1,0 +1,66 @@
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/app/commands.hpp"
+#include "framework/config/pipeline.hpp"
+#include "framework/core/log.hpp"
+
+namespace hanav::framework::app {
+
+namespace {
+
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets, Diagnostics& diagnostics) {
+  std::vector<Override> overrides;
+  for (const auto& s : sets) {
+    Override o;
+    if (parse_override(s, o, diagnostics)) overrides.push_back(o);
+  }
+  return overrides;
+}
+
+}  // namespace
+
+int run_validate(const GlobalOptions& options, const std::vector<std::string>& files, const std::vector<std::string>& sets,
+                 bool json) {
+  PluginRegistry registry;
+  const bool plugins_ok = load_plugins(options, registry);
+  Diagnostics diagnostics;
+  const std::vector<Override> overrides = parse_overrides(sets, diagnostics);
+  bool not_supported = false;
+  nlohmann::json report = nlohmann::json::array();
+  for (const std::string& path : files) {
+    Diagnostics file_diagnostics;
+    auto file = load_yaml_file(path, file_diagnostics);
+    if (file) {
+      apply_overrides(*file, overrides, file_diagnostics);
+      if (file->root["hanav_scenario"]) {
+        file_diagnostics.add({path, 1, 1}, "hanav_scenario",
+                             "scenario files are validated by the simulator, which arrives with issue #4; this build "
+                             "checks pipeline files only");
+        not_supported = true;
+      } else if (!file->root["hanav_pipeline"]) {
+        file_diagnostics.add({path, 1, 1}, "", "not a hanav file: expected `hanav_pipeline: 1` (or `hanav_scenario: 1`)");
+      } else if (file_diagnostics.empty()) {
+        validate_pipeline(*file, registry, file_diagnostics);
+      }
+    }
+    nlohmann::json problems = nlohmann::json::array();
+    for (const auto& d : file_diagnostics.items()) {
+      problems.push_back({{"file", d.where.file}, {"line", d.where.line}, {"column", d.where.column}, {"key", d.key},
+                          {"message", d.message}});
+    }
+    report.push_back({{"file", path}, {"valid", file_diagnostics.empty()}, {"problems", problems}});
+    if (file_diagnostics.empty()) log::info("{}: ok", path);
+    diagnostics.append(file_diagnostics);
+  }
+  if (!diagnostics.empty()) fmt::print(stderr, "{}", diagnostics.format());
+  if (json) fmt::print("{}\n", report.dump(2));
+  if (!diagnostics.empty()) {
+    fmt::print(stderr, "{} problem{} found\n", diagnostics.size(), diagnostics.size() == 1 ? "" : "s");
+    return not_supported ? 2 : 1;
+  }
+  return plugins_ok ? 0 : 1;
+}
+
+}  // namespace hanav::framework::app

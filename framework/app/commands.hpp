@@ -1,0 +1,38 @@
+// The `hanav` sub-commands (ARCHITECTURE.md §11). Each returns the process exit code:
+// 0 success, 1 the input has problems (listed on standard error), 2 bad usage or not available yet.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "framework/plugin_host/plugin_registry.hpp"
+
+namespace hanav::framework::app {
+
+struct GlobalOptions {
+  std::vector<std::string> plugin_path;
+  std::string log_level = "info";
+};
+
+// Loads every plugin on the standard search path; prints load problems to standard error.
+// Returns false when any library was refused.
+bool load_plugins(const GlobalOptions& options, PluginRegistry& registry);
+
+int run_plugins(const GlobalOptions& options, bool json);
+int run_validate(const GlobalOptions& options, const std::vector<std::string>& files, const std::vector<std::string>& sets,
+                 bool json);
+
+struct PlanOptions {
+  std::string pipeline;
+  std::vector<double> start;  // x, y, yaw
+  std::vector<double> goal;
+  std::string svg;            // output picture, optional
+  std::vector<std::string> sets;
+  bool json = false;
+};
+int run_plan(const GlobalOptions& options, const PlanOptions& plan);
+
+// Sub-commands whose machinery arrives with a later issue: an honest error, exit 2.
+int run_not_yet(const std::string& command, const std::string& arrives_with);
+
+}  // namespace hanav::framework::app

@@ -1,0 +1,51 @@
+// Parameter schemas of the built-in pipeline nodes.
+#include "framework/config/pipeline.hpp"
+
+namespace hanav::framework {
+
+const ParamSchema& costmap_node_schema() {
+  static const ParamSchema schema{
+      ParamSpec::real("resolution", 0.05).unit("m").range(0.005, 10.0).doc("cell size"),
+      ParamSpec::boolean("rolling_window", false).doc("a window centred on the robot (local costmap)"),
+      ParamSpec::real("width", 10.0).unit("m").range(0.1, 10000.0).doc("size when no layer defines the map"),
+      ParamSpec::real("height", 10.0).unit("m").range(0.1, 10000.0).doc("size when no layer defines the map"),
+      ParamSpec::real("origin_x", 0.0).unit("m").doc("lower-left corner when no layer defines the map"),
+      ParamSpec::real("origin_y", 0.0).unit("m").doc("lower-left corner when no layer defines the map"),
+  };
+  return schema;
+}
+
+const ParamSchema& predictors_node_schema() {
+  static const ParamSchema schema{
+      ParamSpec::real("horizon_s", 5.0).unit("s").range(0.1, 60.0).doc("how far ahead humans are predicted"),
+      ParamSpec::real("dt_s", 0.1).unit("s").range(0.01, 5.0).doc("time step of predicted paths"),
+      ParamSpec::string("default", "").doc("predictor instance used when the mode policy names none"),
+  };
+  return schema;
+}
+
+// Defaults follow the CoHAN PR2 configuration where it differs from TEB (mission_spec.md §1.8).
+const ParamSchema& band_planner_node_schema() {
+  static const ParamSchema schema{
+      ParamSpec::real("dt_ref", 0.3).unit("s").range(0.01, 5.0).doc("desired time step between poses"),
+      ParamSpec::real("dt_hysteresis", 0.1).unit("s").range(0.0, 5.0).doc("resize hysteresis around dt_ref"),
+      ParamSpec::integer("min_samples", 3).range(3, 1000).doc("minimum poses of a band"),
+      ParamSpec::integer("max_samples", 500).range(3, 10000).doc("maximum poses of a band"),
+      ParamSpec::real("init_skip_distance", 0.4).unit("m").range(0.0, 10.0).doc("skip path points closer than this"),
+      ParamSpec::integer("inner_iterations", 5).range(1, 1000).doc("solver iterations per outer iteration"),
+      ParamSpec::integer("outer_iterations", 4).range(1, 100).doc("resize-and-rebuild iterations"),
+      ParamSpec::real("penalty_epsilon", 0.1).range(0.0, 10.0).doc("safety margin of penalty functions"),
+      ParamSpec::real("weight_adapt_factor", 2.0).range(1.0, 100.0).doc("obstacle weight growth per outer iteration"),
+      ParamSpec::boolean("warm_start", true).doc("reuse the previous band when the goal did not move much"),
+      ParamSpec::real("force_reinit_new_goal_dist", 1.0).unit("m").range(0.0, 100.0).doc("re-initialise beyond this goal jump"),
+      ParamSpec::real("force_reinit_new_goal_angular", 0.78).unit("rad").range(0.0, 7.0).doc("re-initialise beyond this goal turn"),
+      ParamSpec::real("max_global_plan_lookahead_dist", 3.0).unit("m").range(0.1, 1000.0).doc("local goal distance along the path"),
+      ParamSpec::real("xy_goal_tolerance", 0.2).unit("m").range(0.0, 10.0).doc("goal reached within this distance"),
+      ParamSpec::real("yaw_goal_tolerance", 0.2).unit("rad").range(0.0, 7.0).doc("goal reached within this heading error"),
+      ParamSpec::integer("feasibility_check_poses", 5).range(0, 1000).doc("first poses checked on the costmap"),
+      ParamSpec::real("solve_budget_ms", 50.0).unit("ms").range(0.1, 10000.0).doc("deadline of one solve"),
+  };
+  return schema;
+}
+
+}  // namespace hanav::framework

@@ -1,0 +1,41 @@
+// Loading YAML configuration files with source locations, and `--set key.path=value` overrides.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/core/diagnostics.hpp"
+
+namespace hanav::framework {
+
+struct YamlFile {
+  std::filesystem::path path;  // as given
+  YAML::Node root;
+};
+
+// Parses `path`. On a missing file or a syntax error, returns nullopt and adds a diagnostic with
+// the file, line and column of the error.
+std::optional<YamlFile> load_yaml_file(const std::filesystem::path& path, Diagnostics& diagnostics);
+
+// Location of `node` in `file` (line/column 1-based; 0 for nodes without a mark, e.g. --set values).
+SourceLocation location_of(const YamlFile& file, const YAML::Node& node);
+
+// One `--set key.path=value` override; list indices are numbers (`terms.0.weight=2`).
+struct Override {
+  std::string key;    // dotted path
+  std::string value;  // parsed as a YAML scalar / flow value
+};
+// Parses "a.b=c"; false (and a diagnostic) when there is no '=' or the key is empty.
+bool parse_override(const std::string& text, Override& out, Diagnostics& diagnostics);
+// Applies overrides in order. Missing map keys are created (validation then rejects unknown keys);
+// indexing past the end of a list or into a scalar is an error naming the override.
+void apply_overrides(YamlFile& file, const std::vector<Override>& overrides, Diagnostics& diagnostics);
+
+// "map", "sequence", "scalar", "null" for messages.
+const char* yaml_type_name(const YAML::Node& node);
+
+}  // namespace hanav::framework

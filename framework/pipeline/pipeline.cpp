@@ -1,0 +1,105 @@
+#include "framework/pipeline/pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include "framework/core/log.hpp"
+#include "framework/plugin_host/guard.hpp"
+
+namespace hanav::framework {
+
+void PluginHostImpl::log(LogLevel level, std::string_view message) {
+  log::write(level, fmt::format("{}: {}", instance_name_, message));
+}
+
+namespace {
+
+// Creates plugin `use` of type T and configures it. Errors name the instance.
+template <class T>
+Status create_configured(const PluginRegistry& registry, const PluginUse& use, const RobotLimits& robot,
+                         std::vector<std::unique_ptr<PluginHostImpl>>& hosts, PluginPtr<T>& out) {
+  PluginPtr<T> instance;
+  if (Status s = registry.create<T>(use.plugin, instance); !s) {
+    return Status(s.code(), fmt::format("{}: {}", use.instance, s.message()));
+  }
+  hosts.push_back(std::make_unique<PluginHostImpl>(use.instance, robot));
+  PluginHostImpl& host = *hosts.back();
+  Status s = guarded(use.plugin, [&] { return instance->configure(use.params, host); });
+  if (!s) {
+    return Status(s.code(), fmt::format("{} (plugin {}): {}", use.instance, describe_plugin(T::kKind, use.plugin), s.message()));
+  }
+  out = std::move(instance);
+  return Status::ok();
+}
+
+}  // namespace
+
+Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry, std::unique_ptr<Pipeline>& out) {
+  std::unique_ptr<Pipeline> p(new Pipeline(spec));
+  for (const std::string& id : p->spec_.order) {
+    const NodeSpec& node = *p->spec_.node(id);
+    const PluginUse as_use{node.plugin, "nodes." + node.id, node.params, node.where};
+    switch (node.kind) {
+      case NodeKind::kCostmap: {
+        CostmapSettings settings{node.params.real("resolution"), node.params.boolean("rolling_window"),
+                                 node.params.real("width"),      node.params.real("height"),
+                                 node.params.real("origin_x"),   node.params.real("origin_y")};
+        std::vector<LayeredCostmap::NamedLayer> layers;
+        for (const PluginUse& use : node.layers) {
+          PluginPtr<Layer> layer;
+          if (Status s = create_configured(registry, use, p->spec_.robot, p->hosts_, layer); !s) return s;
+          layers.push_back({use.instance, std::move(layer)});
+        }
+        p->costmaps_[id] = std::make_unique<LayeredCostmap>(settings, std::move(layers));
+        break;
+      }
+      case NodeKind::kGlobalPlanner: {
+        PluginPtr<GlobalPlanner> planner;
+        if (Status s = create_configured(registry, as_use, p->spec_.robot, p->hosts_, planner); !s) return s;
+        p->planners_[id] = std::move(planner);
+        break;
+      }
+      case NodeKind::kSink: {
+        PluginPtr<Sink> sink;
+        if (Status s = create_configured(registry, as_use, p->spec_.robot, p->hosts_, sink); !s) return s;
+        p->sinks_[id] = std::move(sink);
+        break;
+      }
+      case NodeKind::kBandPlanner:
+      case NodeKind::kPredictors:
+      case NodeKind::kModePolicy:
+        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the band planner (issue #3); this "
+                                                   "build can validate them but not run them", id, to_string(node.kind)));
+      case NodeKind::kDriver:
+      case NodeKind::kSource:
+        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the simulator (issue #4); this build "
+                                                   "can validate them but not run them", id, to_string(node.kind)));
+    }
+  }
+  out = std::move(p);
+  return Status::ok();
+}
+
+LayeredCostmap* Pipeline::costmap(const std::string& node_id) {
+  const auto it = costmaps_.find(node_id);
+  return it == costmaps_.end() ? nullptr : it->second.get();
+}
+
+GlobalPlanner* Pipeline::global_planner(const std::string& node_id) {
+  const auto it = planners_.find(node_id);
+  return it == planners_.end() ? nullptr : it->second.get();
+}
+
+std::string Pipeline::first_node(NodeKind kind) const {
+  for (const auto& id : spec_.order)
+    if (spec_.node(id)->kind == kind) return id;
+  return {};
+}
+
+std::vector<std::pair<std::string, Sink*>> Pipeline::sinks() {
+  std::vector<std::pair<std::string, Sink*>> out;
+  for (const auto& id : spec_.order)
+    if (auto it = sinks_.find(id); it != sinks_.end()) out.emplace_back(id, it->second.get());
+  return out;
+}
+
+}  // namespace hanav::framework

@@ -1,0 +1,24 @@
+// The plugin boundary: every call from the host into a plugin's cold methods goes through
+// `guarded`, which turns any exception into a Status naming the plugin (ARCHITECTURE.md §3).
+#pragma once
+
+#include <exception>
+#include <string>
+#include <string_view>
+
+#include "hanav/status.hpp"
+
+namespace hanav::framework {
+
+template <class F>
+Status guarded(std::string_view plugin_name, F&& call) noexcept {
+  try {
+    return call();
+  } catch (const std::exception& e) {
+    return Status::internal("plugin '" + std::string(plugin_name) + "' threw an exception: " + e.what());
+  } catch (...) {
+    return Status::internal("plugin '" + std::string(plugin_name) + "' threw a non-standard exception");
+  }
+}
+
+}  // namespace hanav::framework

@@ -1,0 +1,21 @@
+// Everything a plugin author needs: one include.
+#pragma once
+
+#include "hanav/abi.hpp"
+#include "hanav/costmap.hpp"
+#include "hanav/driver.hpp"
+#include "hanav/global_planner.hpp"
+#include "hanav/human_model.hpp"
+#include "hanav/layer.hpp"
+#include "hanav/mode_policy.hpp"
+#include "hanav/params.hpp"
+#include "hanav/plugin.hpp"
+#include "hanav/predictor.hpp"
+#include "hanav/register.hpp"
+#include "hanav/sink.hpp"
+#include "hanav/solver.hpp"
+#include "hanav/source.hpp"
+#include "hanav/status.hpp"
+#include "hanav/term.hpp"
+#include "hanav/types.hpp"
+#include "hanav/world.hpp"

@@ -1,0 +1,102 @@
+// kind `term`: one cost or constraint term of the timed-elastic-band problem.
+//
+// What it is for: a term reads a few consecutive knots of one band (the robot's, or a human's), or
+// of the robot band and a human band at the same index, and writes residuals. The framework
+// (framework/optim) binds the term to every window it applies to, multiplies residuals by the
+// square root of the weight so the cost is weight * r^2 as in TEB (mission_spec.md §1.2), and hands
+// the problem to a solver. Weight, enable flag and role (penalty or hard constraint) come from YAML,
+// not from the term.
+//
+// A knot is (x, y, theta, dt): dt is the time step from this knot to the next (the last knot's dt
+// is 0 and fixed). The Jacobian block is row-major: `signature().residuals` rows, and one column per
+// knot variable of the window, robot knots first then human knots, each (x, y, theta, dt).
+//
+//   class TimeOptimal final : public Term {
+//     TermSignature signature() const override { return {.window = 2, .residuals = 1}; }
+//     bool evaluate(const TermInput& in, std::span<double> r, double* jac) const override {
+//       r[0] = in.robot[0].dt;
+//       if (jac) { std::fill_n(jac, 8, 0.0); jac[3] = 1.0; }   // d r0 / d dt_0
+//       return true;
+//     }
+//   };
+//
+// Lifecycle: configure -> {prepare(cycle), evaluate*}* . `prepare` is cold (once per cycle, may
+// allocate: e.g. collect obstacle points near the band). `evaluate` is hot: no allocation, no throw,
+// no logging; it returns false on a numeric failure (NaN), and must return finite residuals for
+// degenerate knots (zero dt, coincident poses).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "hanav/costmap.hpp"
+#include "hanav/plugin.hpp"
+#include "hanav/world.hpp"
+
+namespace hanav {
+
+struct Knot {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+  double dt = 0.0;
+};
+inline constexpr int kKnotSize = 4;
+
+enum class TermBands : std::uint8_t {
+  kRobot = 0,      // windows of the robot band
+  kHuman,          // windows of each human band
+  kRobotAndHuman,  // the robot band and one human band at the same indices
+};
+
+enum class TermPlacement : std::uint8_t {
+  kEveryWindow = 0,  // every window of `window` consecutive knots
+  kInterior,         // windows that touch neither the fixed start nor the fixed goal knot
+  kStart,            // only the window beginning at knot 0
+  kGoal,             // only the window ending at the last knot
+};
+
+struct TermSignature {
+  TermBands bands = TermBands::kRobot;
+  int window = 1;      // consecutive knots read, 1..4
+  int residuals = 1;   // residuals per window, 1..8
+  TermPlacement placement = TermPlacement::kEveryWindow;
+  bool analytic_jacobian = false;  // false: the framework differentiates numerically
+};
+
+// Per-cycle data a term may precompute from (valid during `prepare` only).
+struct TermCycle {
+  const WorldSnapshot* world = nullptr;
+  const Costmap* costmap = nullptr;                      // local costmap; may be null
+  std::span<const HumanPrediction> human_predictions;    // predicted humans (dynamic obstacles)
+  std::span<const Pose2D> via_points;
+  const RobotLimits* robot = nullptr;
+  Twist2D start_velocity;                                // measured robot velocity (body frame)
+  Twist2D goal_velocity;                                 // desired velocity at the goal
+  std::span<const Knot> robot_band;                      // the band as initialised this cycle
+};
+
+struct TermInput {
+  std::span<const Knot> robot;  // `window` robot knots (empty for kHuman terms)
+  std::span<const Knot> human;  // `window` human knots (empty for kRobot terms)
+  int first_index = 0;          // index of the first knot of the window in its band
+  int band_size = 0;            // knots in the band
+  double time_at_first = 0.0;   // s, sum of dt before the window (fixed when the problem is built)
+  int human_id = 0;             // for human windows
+  double human_radius = 0.3;
+};
+
+class Term : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::kTerm;
+  [[nodiscard]] PluginKind kind() const final { return kKind; }
+
+  [[nodiscard]] virtual TermSignature signature() const = 0;
+  // Cold, once per cycle before the problem is built. Default: nothing to precompute.
+  virtual Status prepare(const TermCycle& /*cycle*/) { return Status::ok(); }
+  // Hot. `residuals.size() == signature().residuals`. `jacobian` is null or points at
+  // residuals x (kKnotSize * window * bands) doubles, row-major; written only if analytic.
+  virtual bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const = 0;
+};
+
+}  // namespace hanav

@@ -1,0 +1,66 @@
+// What one control cycle sees and produces.
+//
+// What it is for: `WorldSnapshot` is assembled by the host from the driver and sources at the start
+// of a cycle; `ModeDecision` is a mode policy's answer; `CycleOutput` is what sinks receive at the
+// end. All pointers and spans are views owned by the host and valid only during the call that
+// receives them.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hanav/costmap.hpp"
+#include "hanav/status.hpp"
+#include "hanav/types.hpp"
+
+namespace hanav {
+
+struct WorldSnapshot {
+  double time = 0.0;                 // s, from the host clock (simulated or wall)
+  RobotState robot;
+  std::optional<Pose2D> goal;        // the navigation goal, when one is set
+  std::vector<HumanTrack> humans;    // as reported by the tracker / simulated perception
+};
+
+// CoHAN's planning modes (mission_spec.md §3; paper §IV).
+enum class PlanningMode : int { kSingleBand = 0, kDualBand, kVelObs, kBackoff };
+
+constexpr const char* to_string(PlanningMode mode) {
+  switch (mode) {
+    case PlanningMode::kSingleBand: return "SingleBand";
+    case PlanningMode::kDualBand: return "DualBand";
+    case PlanningMode::kVelObs: return "VelObs";
+    case PlanningMode::kBackoff: return "Backoff";
+  }
+  return "unknown";
+}
+
+struct PredictorAssignment {
+  int human_id = 0;
+  std::string predictor;  // instance id under the pipeline's `predictors` node
+};
+
+struct ModeDecision {
+  PlanningMode mode = PlanningMode::kSingleBand;
+  std::vector<int> banded_humans;                 // humans planned jointly with the robot
+  std::vector<PredictorAssignment> predictors;    // which predictor serves which human
+  std::optional<Pose2D> goal_override;            // e.g. the backoff pose
+  std::string reason;                             // one line for logs and plots
+};
+
+struct CycleOutput {
+  double time = 0.0;
+  RobotState robot;
+  Twist2D command;                                // what was sent to the driver
+  Status status;                                  // the cycle's outcome (zero command unless ok)
+  PlanningMode mode = PlanningMode::kSingleBand;
+  const Path* global_path = nullptr;              // may be null
+  const TimedPath* robot_trajectory = nullptr;    // the local plan; may be null
+  std::span<const HumanPrediction> human_trajectories;
+  std::span<const HumanTrack> humans;
+  double solve_time_ms = 0.0;
+};
+
+}  // namespace hanav
