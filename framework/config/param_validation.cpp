@@ -9,6 +9,14 @@
 namespace hanav::framework {
 
 void ValidationContext::error(const YAML::Node& at, const std::string& key, const std::string& message) const {
+  // Values that came from --set have no place in the file: name the override instead.
+  for (auto it = file->overridden.rbegin(); it != file->overridden.rend(); ++it) {
+    const std::string& k = it->first;
+    if (key == k || (key.size() > k.size() && key.compare(0, k.size(), k) == 0 && key[k.size()] == '.')) {
+      diagnostics->add({it->second + " (applied to " + file->path.string() + ")", 0, 0}, key, message);
+      return;
+    }
+  }
   diagnostics->add(location_of(*file, at), key, message);
 }
 

@@ -14,7 +14,7 @@ std::optional<YamlFile> load_yaml_file(const std::filesystem::path& path, Diagno
     return std::nullopt;
   }
   try {
-    YamlFile file{path, YAML::Load(in)};
+    YamlFile file{path, YAML::Load(in), {}};
     if (!file.root.IsMap()) {
       diagnostics.add(location_of(file, file.root), "", "the file must hold a YAML map at its top level");
       return std::nullopt;
@@ -75,6 +75,7 @@ void apply_overrides(YamlFile& file, const std::vector<Override>& overrides, Dia
       diagnostics.add(where, o.key, fmt::format("the value is not valid YAML: {}", e.msg));
       continue;
     }
+    file.overridden.emplace_back(o.key, "--set " + o.key + "=" + o.value);
     const std::vector<std::string> parts = split_key(o.key);
     YAML::Node current;
     current.reset(file.root);

@@ -12,9 +12,11 @@
 
 namespace hanav::framework {
 
+
 struct YamlFile {
   std::filesystem::path path;  // as given
   YAML::Node root;
+  std::vector<std::pair<std::string, std::string>> overridden;  // key path, "--set k=v" (applied overrides)
 };
 
 // Parses `path`. On a missing file or a syntax error, returns nullopt and adds a diagnostic with

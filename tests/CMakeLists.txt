@@ -1,0 +1,19 @@
+# Tests (GoogleTest through ctest). Labels: unit, integration. Plugin unit tests live beside each
+# plugin (plugins/<kind>/<name>/test) and are registered by hanav_plugin().
+add_subdirectory(fixtures/plugins)
+
+function(hanav_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hanav_framework GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HANAV_FIXTURE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins"
+    HANAV_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+    HANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HANAV_BINARY="$<TARGET_FILE:hanav>")
+  add_dependencies(${name} fixture_plugins hanav)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
+hanav_unit_test(plugin_registry_test unit/plugin_registry_test.cpp)
+hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
