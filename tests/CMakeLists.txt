@@ -17,3 +17,6 @@ endfunction()
 
 hanav_unit_test(plugin_registry_test unit/plugin_registry_test.cpp)
 hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
+hanav_unit_test(plugin_isolation_test unit/plugin_isolation_test.cpp)
+hanav_unit_test(cli_test unit/cli_test.cpp)
+add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run_log)

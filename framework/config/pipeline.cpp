@@ -120,7 +120,9 @@ class PipelineValidator {
     }
     if (const auto v = root["robot"]) parse_robot(v);
     if (const auto v = root["nodes"]) parse_nodes(v);
-    if (diagnostics_.size() == before) check_graph();
+    // Graph problems are reported together with the others; sorting needs a clean graph.
+    const bool structure_ok = diagnostics_.size() == before;
+    if (check_graph() && structure_ok) topological_sort();
     if (diagnostics_.size() != before) return std::nullopt;
     return std::move(spec_);
   }
@@ -175,6 +177,7 @@ class PipelineValidator {
     for (const auto& item : nodes) {
       NodeSpec node;
       node.id = item.first.Scalar();
+      declared_ids_.insert(node.id);
       node.where = location_of(file_, item.first);
       const std::string key = "nodes." + node.id;
       if (node.id.empty() || !std::all_of(node.id.begin(), node.id.end(), [](char c) {
@@ -381,10 +384,11 @@ class PipelineValidator {
     }
   }
 
-  void check_graph() {
+  // Checks inputs; returns false when it found a problem.
+  bool check_graph() {
     const std::size_t before = diagnostics_.size();
-    std::map<std::string, const NodeSpec*> by_id;
-    for (const auto& n : spec_.nodes) by_id[n.id] = &n;
+    for (const auto& n : spec_.nodes) by_id_[n.id] = &n;
+    const auto& by_id = by_id_;
     for (const auto& n : spec_.nodes) {
       const std::vector<Slot> slots = slots_of(n.kind);
       for (const auto& [slot, target] : n.inputs) {
@@ -392,7 +396,10 @@ class PipelineValidator {
         const std::string key = fmt::format("nodes.{}.inputs.{}", n.id, slot);
         const auto found = by_id.find(target);
         if (found == by_id.end()) {
-          ctx_.error(at, key, fmt::format("input '{}' of node '{}' names no node '{}'", slot, n.id, target));
+          // A node that exists but failed its own validation was reported already.
+          if (!declared_ids_.count(target)) {
+            ctx_.error(at, key, fmt::format("input '{}' of node '{}' names no node '{}'", slot, n.id, target));
+          }
           continue;
         }
         if (n.kind == NodeKind::kSink) continue;
@@ -417,12 +424,11 @@ class PipelineValidator {
         }
       }
     }
-    if (diagnostics_.size() != before) return;
-    topological_sort(by_id);
+    return diagnostics_.size() == before;
   }
 
   // Kahn's algorithm; ties broken by file order so the order is deterministic.
-  void topological_sort(const std::map<std::string, const NodeSpec*>& by_id) {
+  void topological_sort() {
     std::map<std::string, int> pending;
     for (const auto& n : spec_.nodes) pending[n.id] = static_cast<int>(n.inputs.size());
     std::set<std::string> done;
@@ -437,7 +443,7 @@ class PipelineValidator {
         }
       }
       if (next == nullptr) {
-        report_cycle(by_id, done);
+        report_cycle(by_id_, done);
         return;
       }
       done.insert(next->id);
@@ -475,6 +481,8 @@ class PipelineValidator {
   ValidationContext ctx_;
   PipelineSpec spec_;
   std::map<std::string, YAML::Node> input_marks_;
+  std::set<std::string> declared_ids_;
+  std::map<std::string, const NodeSpec*> by_id_;
 };
 
 }  // namespace

@@ -60,8 +60,10 @@ std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& path
                        sx(m.pose.x), sy(m.pose.y), sx(m.pose.x) + 2.2 * r * std::cos(m.pose.theta),
                        sy(m.pose.y) - 2.2 * r * std::sin(m.pose.theta), m.colour);
   }
-  svg += fmt::format("<text x=\"6\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"14\">{}</text>\n</svg>\n",
-                     height_m * scale + 18, title);
+  svg += fmt::format("<text x=\"4\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"{:.1f}\" textLength=\"{:.1f}\" "
+                     "lengthAdjust=\"spacingAndGlyphs\">{}</text>\n</svg>\n",
+                     height_m * scale + 17, std::min(14.0, width_m * scale / 30.0), std::min(width_m * scale - 8.0, 7.0 * title.size()),
+                     title);
   return svg;
 }
 

@@ -1,0 +1,158 @@
+// The `hanav` binary as a user runs it: exit codes and messages of plugins / validate / pending
+// sub-commands.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(HANAV_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.out += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+Result run_stdout(const std::string& args) {
+  return run(args + " 2>/dev/null");
+}
+
+const std::string kFixtures = HANAV_FIXTURE_PLUGIN_DIR;
+const std::string kSource = HANAV_SOURCE_DIR;
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = fs::path(::testing::TempDir()) / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST(Cli, PluginsJsonListsTheRealPlugins) {
+  const Result r = run_stdout("plugins --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  for (const char* name : {"\"static_map\"", "\"inflation\"", "\"astar\"", "\"run_log\""}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name << " missing from\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("\"inflation_radius\""), std::string::npos);
+  EXPECT_EQ(r.out.front(), '[');
+}
+
+TEST(Cli, PluginPathAddsLibrariesAndRefusalsExitNonZero) {
+  Result r = run_stdout("--plugin-path " + kFixtures + "/good plugins --json");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("\"fixture_sink\""), std::string::npos);
+  r = run("--plugin-path " + kFixtures + "/wrong_abi plugins");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("libfixture_wrong_abi.so: plugin ABI version 99.0 is incompatible"), std::string::npos) << r.out;
+  r = run("--plugin-path " + kFixtures + "/not_a_plugin/libfixture_not_a_plugin.so plugins");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("is not a hanav plugin library"), std::string::npos) << r.out;
+  r = run("--plugin-path " + kFixtures + "/good --plugin-path " + kFixtures + "/duplicate plugins");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("duplicate plugin sink 'fixture_sink'"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ValidateAcceptsTheShippedPipelines) {
+  const Result r = run("validate " + kSource + "/configs/pipelines/adream_global.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+TEST(Cli, ValidatePrintsEveryProblemWithFileLineColumn) {
+  const fs::path p = write("cli_bad.yaml", R"(hanav_pipeline: 1
+name: bad
+robot: {profile: pr2}
+nodes:
+  costmap:
+    kind: costmap
+    layers:
+      - {plugin: static_map, params: {map: nowhere.yaml, colour: red}}
+      - {plugin: inflation, params: {inflation_radius: wide}}
+  planner: {plugin: astar, inputs: {costmap: costmapp}}
+)");
+  const Result r = run("validate " + p.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find(p.string() + ":8:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown parameter 'colour'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(p.string() + ":9:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'inflation_radius' must be a finite number"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(p.string() + ":10:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("names no node 'costmapp'"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ValidateWithSetOverride) {
+  const std::string file = kSource + "/configs/pipelines/adream_global.yaml";
+  Result r = run("validate " + file + " --set nodes.global_planner.params.cost_factor=-5");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("--set nodes.global_planner.params.cost_factor=-5"), std::string::npos) << r.out;
+  r = run("validate " + file + " --set nodes.global_planner.params.cost_factor=5");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+TEST(Cli, MalformedYamlAndMissingFile) {
+  const fs::path p = write("cli_malformed.yaml", "hanav_pipeline: 1\nname: [x\n");
+  Result r = run("validate " + p.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find(p.string() + ":"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("YAML syntax error"), std::string::npos) << r.out;
+  r = run("validate /nonexistent/pipeline.yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("/nonexistent/pipeline.yaml: error: cannot open file"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MissingMapFileIsReportedWhenBuilding) {
+  const fs::path p = write("cli_nomap.yaml", R"(hanav_pipeline: 1
+name: nomap
+robot: {profile: pr2}
+nodes:
+  costmap: {kind: costmap, layers: [{plugin: static_map, params: {map: /nonexistent/map.yaml}}]}
+  planner: {plugin: astar, inputs: {costmap: costmap}}
+)");
+  const Result r = run("plan " + p.string() + " --start 0 0 0 --goal 1 1 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/map.yaml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nodes.costmap.layers.0"), std::string::npos) << r.out;
+}
+
+TEST(Cli, CommandsOfLaterIssuesSayHonestlyTheyAreNotThereYet) {
+  for (const char* cmd : {"run x.yaml", "eval x.yaml", "bench", "live p.yaml"}) {
+    const Result r = run(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, PlanFindsAPathOnTheAdreamMap) {
+  const fs::path svg = fs::path(::testing::TempDir()) / "cli_adream.svg";
+  const fs::path csv = fs::path(::testing::TempDir()) / "cli_adream.csv";
+  const Result r = run_stdout("plan " + kSource + "/configs/pipelines/adream_global.yaml --start 2.0 -4.0 1.57 "
+                              "--goal 8.0 20.0 1.57 --json --svg " + svg.string() + " --set nodes.log.params.path=" +
+                              csv.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"ok\""), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(svg));
+  EXPECT_GT(fs::file_size(svg), 1000u);
+  std::ifstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_NE(header.find("global_path_length"), std::string::npos) << header;
+  EXPECT_FALSE(row.empty());
+}
