@@ -18,7 +18,7 @@ function(hanav_plugin name)
 
   if(HANAV_BUILD_TESTS AND ARG_TESTS)
     add_executable(${name}_test ${ARG_TESTS})
-    target_link_libraries(${name}_test PRIVATE ${impl} GTest::gtest_main)
+    target_link_libraries(${name}_test PRIVATE ${impl} hanav_plugin_testing GTest::gtest_main)
     target_compile_definitions(${name}_test PRIVATE HANAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
     add_test(NAME ${name}_test COMMAND ${name}_test)
     set_tests_properties(${name}_test PROPERTIES LABELS unit)

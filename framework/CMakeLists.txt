@@ -20,7 +20,7 @@ target_compile_definitions(hanav_framework PRIVATE
   HANAV_BUILD_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}"
   HANAV_PLUGIN_INSTALL_RELATIVE="${HANAV_PLUGIN_INSTALL_DIR}"
   HANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
-  HANAV_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hanav/configs")
+  HANAV_INSTALL_CONFIG_RELATIVE="${CMAKE_INSTALL_DATADIR}/hanav/configs")
 
 add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp)
 target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -16,6 +16,6 @@ include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/hanavConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hanavConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanav)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hanavConfigVersion.cmake
-  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)  # 0.x: minors may break
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hanavConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hanavConfigVersion.cmake
-  cmake/hanavPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanav)
+  cmake/hanavPlugin.cmake cmake/hanav_plugin.map DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanav)

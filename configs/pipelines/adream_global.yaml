@@ -18,4 +18,4 @@ nodes:
   log:
     plugin: run_log
     inputs: {plan: global_planner}
-    params: {path: ../../build/demo/adream_plan.csv}
+    params: {path: adream_plan.csv}   # relative to the working directory

@@ -16,10 +16,14 @@ bool load_plugins(const GlobalOptions& options, PluginRegistry& registry) {
 
 namespace {
 
+nlohmann::json value_json(const ParamValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
 nlohmann::json param_json(const ParamSpec& spec) {
   nlohmann::json j{{"name", spec.name}, {"type", to_string(spec.type)}, {"unit", spec.units},
                    {"description", spec.description}, {"required", !spec.default_value.has_value()}};
-  j["default"] = spec.default_value ? nlohmann::json(format_param_value(*spec.default_value)) : nlohmann::json(nullptr);
+  j["default"] = spec.default_value ? value_json(*spec.default_value) : nlohmann::json(nullptr);
   j["min"] = spec.min ? nlohmann::json(*spec.min) : nlohmann::json(nullptr);
   j["max"] = spec.max ? nlohmann::json(*spec.max) : nlohmann::json(nullptr);
   if (!spec.choices.empty()) j["choices"] = spec.choices;

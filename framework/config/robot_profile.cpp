@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
 
 #ifndef HANAV_SOURCE_CONFIG_DIR
 #define HANAV_SOURCE_CONFIG_DIR ""
 #endif
-#ifndef HANAV_INSTALL_CONFIG_DIR
-#define HANAV_INSTALL_CONFIG_DIR ""
+#ifndef HANAV_INSTALL_CONFIG_RELATIVE
+#define HANAV_INSTALL_CONFIG_RELATIVE "share/hanav/configs"
 #endif
 
 namespace hanav::framework {
@@ -50,7 +51,10 @@ std::vector<fs::path> config_search_dirs(const fs::path& referring_file) {
   dirs.push_back(here);
   if (const char* env = std::getenv("HANAV_CONFIG_DIR"); env != nullptr && *env != '\0') dirs.emplace_back(env);
   if (*HANAV_SOURCE_CONFIG_DIR != '\0') dirs.emplace_back(HANAV_SOURCE_CONFIG_DIR);
-  if (*HANAV_INSTALL_CONFIG_DIR != '\0') dirs.emplace_back(HANAV_INSTALL_CONFIG_DIR);
+  // The install prefix, found from where the running binary is (works for relocated installs).
+  std::error_code ec;
+  const fs::path exe = boost::dll::program_location(ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / HANAV_INSTALL_CONFIG_RELATIVE);
   return dirs;
 }
 

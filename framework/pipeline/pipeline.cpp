@@ -25,7 +25,10 @@ Status create_configured(const PluginRegistry& registry, const PluginUse& use, c
   PluginHostImpl& host = *hosts.back();
   Status s = guarded(use.plugin, [&] { return instance->configure(use.params, host); });
   if (!s) {
-    return Status(s.code(), fmt::format("{} (plugin {}): {}", use.instance, describe_plugin(T::kKind, use.plugin), s.message()));
+    const std::string where = use.where.line > 0 ? fmt::format("{}:{}:{}: ", use.where.file, use.where.line, use.where.column)
+                                                 : (use.where.file.empty() ? std::string() : use.where.file + ": ");
+    return Status(s.code(), fmt::format("{}{} (plugin {}): {}", where, use.instance, describe_plugin(T::kKind, use.plugin),
+                                        s.message()));
   }
   out = std::move(instance);
   return Status::ok();

@@ -71,10 +71,11 @@ if grep -q "warning:" "$tmp/build.log"; then
 fi
 # Only the two hanav aliases should be exported (ARCHITECTURE.md §4); a missing one means the
 # library cannot be loaded at all.
-exports=$(nm -D --defined-only "$library" | awk '{print $NF}')
+exports=$(nm -D --defined-only "$library" | awk '$2 != "A" {sub(/@.*/, "", $NF); print $NF}')
 for alias in hanav_abi hanav_register; do
   grep -qx "$alias" <<< "$exports" || fail "$library does not export $alias"
 done
+[[ "$(wc -l <<< "$exports")" -eq 2 ]] || fail "$library exports more than the two hanav aliases: $(tr '\n' ' ' <<< "$exports")"
 
 if [[ -x "$template_build/keep_right_term_test" ]]; then
   step "run the template's unit tests"

@@ -128,7 +128,8 @@ nodes:
   const Result r = run("plan " + p.string() + " --start 0 0 0 --goal 1 1 0");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("/nonexistent/map.yaml"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("nodes.costmap.layers.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(p.string() + ":5:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nodes.costmap.layers.0 (plugin layer 'static_map')"), std::string::npos) << r.out;
 }
 
 TEST(Cli, CommandsOfLaterIssuesSayHonestlyTheyAreNotThereYet) {

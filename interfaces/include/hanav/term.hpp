@@ -74,6 +74,7 @@ struct TermCycle {
   Twist2D start_velocity;                                // measured robot velocity (body frame)
   Twist2D goal_velocity;                                 // desired velocity at the goal
   std::span<const Knot> robot_band;                      // the band as initialised this cycle
+  double penalty_epsilon = 0.1;                          // the band planner's safety margin (TEB)
 };
 
 struct TermInput {

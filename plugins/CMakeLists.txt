@@ -1,0 +1,17 @@
+# Every algorithm is a plugin: one folder per plugin, grouped by kind. Plugins include only
+# <hanav/...> headers (hanav::interfaces), never framework/ (tests/unit/plugin_isolation_test checks).
+
+# Helpers shared by plugin unit tests (testing/*.hpp: Params from a schema, a fake PluginHost).
+# Header-only, <hanav/...> includes only; a plugin's tests link it with
+#   target_link_libraries(<name>_test PRIVATE hanav_plugin_testing)
+add_library(hanav_plugin_testing INTERFACE)
+target_include_directories(hanav_plugin_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hanav_plugin_testing INTERFACE hanav::interfaces)
+
+# Every plugin MODULE exports only `hanav_abi` and `hanav_register`: hanav_add_plugin() links it
+# with interfaces/cmake/hanav_plugin.map (libstdc++ template instances would otherwise be exported,
+# some as STB_GNU_UNIQUE symbols that keep dlclose from unmapping the library).
+add_subdirectory(layers/static_map)
+add_subdirectory(layers/inflation)
+add_subdirectory(global_planners/astar)
+add_subdirectory(sinks/run_log)

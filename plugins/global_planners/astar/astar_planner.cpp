@@ -1,0 +1,204 @@
+#include "astar_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace hanav::plugins {
+
+namespace {
+
+// Heap order: true when `a` should be expanded after `b` (lower f first, then higher g, then
+// lower index), so std::push_heap/pop_heap keep the best entry at the front.
+bool worse(const double af, const double ag, const std::uint32_t ai, const double bf, const double bg,
+           const std::uint32_t bi) {
+  if (af != bf) return af > bf;
+  if (ag != bg) return ag < bg;
+  return ai > bi;
+}
+
+// Octile distance in cells: the cost of the cheapest 8-connected path over free cells.
+double octile(int dx, int dy) {
+  const int ax = std::abs(dx);
+  const int ay = std::abs(dy);
+  return std::numbers::sqrt2 * std::min(ax, ay) + std::abs(ax - ay);
+}
+
+Status outside_message(const char* which, const Pose2D& pose, const Costmap& costmap) {
+  const GridGeometry& g = costmap.geometry();
+  char text[256];
+  std::snprintf(text, sizeof text, "%s (%.3f, %.3f) is outside the map [%.3f, %.3f] x [%.3f, %.3f]", which, pose.x,
+                pose.y, g.origin_x, g.origin_x + g.size_x * g.resolution, g.origin_y,
+                g.origin_y + g.size_y * g.resolution);
+  return Status::invalid(text);
+}
+
+}  // namespace
+
+ParamSchema AStarPlanner::schema() {
+  ParamSchema schema;
+  schema.add(ParamSpec::real("cost_factor", 3.0)
+                 .range(0.0, 1000.0)
+                 .doc("step cost multiplier 1 + cost_factor * cost / 252; 0 gives the shortest path"));
+  schema.add(ParamSpec::integer("lethal_cost", 253)
+                 .range(1, 255)
+                 .doc("cells with this cost or more are obstacles (253: inscribed and lethal)"));
+  schema.add(ParamSpec::boolean("allow_unknown", false)
+                 .doc("plan through unknown cells (255), costed like 252; otherwise they are obstacles"));
+  return schema;
+}
+
+Status AStarPlanner::configure(const Params& params, PluginHost& /*host*/) {
+  const double cost_factor = params.real("cost_factor");
+  const std::int64_t lethal_cost = params.integer("lethal_cost");
+  const bool allow_unknown = params.boolean("allow_unknown");
+  if (!(cost_factor >= 0.0) || !std::isfinite(cost_factor))
+    return Status::invalid("astar: cost_factor must be a finite number >= 0");
+  if (lethal_cost < 1 || lethal_cost > 255) return Status::invalid("astar: lethal_cost must be in 1..255");
+  for (int c = 0; c < 256; ++c) {
+    const bool obstacle = c == cost::kUnknown ? !allow_unknown : c >= lethal_cost;
+    const int costed = c == cost::kUnknown ? cost::kMaxNonObstacle : c;
+    step_factor_[static_cast<std::size_t>(c)] =
+        obstacle ? 0.0 : 1.0 + cost_factor * costed / static_cast<double>(cost::kMaxNonObstacle);
+  }
+  configured_ = true;
+  return Status::ok();
+}
+
+void AStarPlanner::prepare_buffers(std::size_t cells) {
+  if (g_.size() < cells) {
+    g_.resize(cells);
+    parent_.resize(cells);
+    seen_.assign(cells, 0);
+    closed_.assign(cells, 0);
+    generation_ = 0;
+    open_.reserve(cells);
+    cell_path_.reserve(std::min<std::size_t>(cells, 1 << 16));
+  }
+  if (++generation_ == 0) {  // wrapped: old marks could collide with the new generation
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    generation_ = 1;
+  }
+  open_.clear();
+  cell_path_.clear();
+}
+
+Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal, Path& path,
+                          PlanStatistics* statistics) {
+  path.clear();
+  if (statistics != nullptr) *statistics = PlanStatistics{};
+  if (!configured_) return {StatusCode::kFailedPrecondition, "astar: plan called before configure"};
+  int sx = 0;
+  int sy = 0;
+  int gx = 0;
+  int gy = 0;
+  if (!costmap.world_to_map(start.x, start.y, sx, sy)) return outside_message("start", start, costmap);
+  if (!costmap.world_to_map(goal.x, goal.y, gx, gy)) return outside_message("goal", goal, costmap);
+  const std::uint8_t start_cost = costmap.at(static_cast<unsigned>(sx), static_cast<unsigned>(sy));
+  const std::uint8_t goal_cost = costmap.at(static_cast<unsigned>(gx), static_cast<unsigned>(gy));
+  if (!traversable(start_cost) || !traversable(goal_cost)) {
+    const bool start_blocked = !traversable(start_cost);
+    const Pose2D& p = start_blocked ? start : goal;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s (%.3f, %.3f) is in an obstacle (cell cost %d)%s",
+                  start_blocked ? "start" : "goal", p.x, p.y, start_blocked ? start_cost : goal_cost,
+                  start_blocked && !traversable(goal_cost) ? "; so is the goal" : "");
+    return Status::no_solution(text);
+  }
+
+  const int size_x = static_cast<int>(costmap.size_x());
+  const int size_y = static_cast<int>(costmap.size_y());
+  prepare_buffers(static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y));
+  const std::uint8_t* cells = costmap.cells().data();
+  const auto index_of = [size_x](int x, int y) {
+    return static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(size_x) + static_cast<std::uint32_t>(x);
+  };
+  const std::uint32_t start_index = index_of(sx, sy);
+  const std::uint32_t goal_index = index_of(gx, gy);
+  const auto push = [this](double f, double g, std::uint32_t index) {
+    open_.push_back({f, g, index});
+    std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
+      return worse(a.f, a.g, a.index, b.f, b.g, b.index);
+    });
+  };
+
+  g_[start_index] = 0.0;
+  parent_[start_index] = start_index;
+  seen_[start_index] = generation_;
+  push(octile(gx - sx, gy - sy), 0.0, start_index);
+
+  // Neighbour offsets: 4 orthogonal, then 4 diagonal (fixed order for determinism).
+  static constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
+  static constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+  long expanded = 0;
+  bool found = false;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
+      return worse(a.f, a.g, a.index, b.f, b.g, b.index);
+    });
+    const OpenEntry current = open_.back();
+    open_.pop_back();
+    if (closed_[current.index] == generation_ || current.g > g_[current.index]) continue;  // stale entry
+    closed_[current.index] = generation_;
+    ++expanded;
+    if (current.index == goal_index) {
+      found = true;
+      break;
+    }
+    const int cx = static_cast<int>(current.index % static_cast<std::uint32_t>(size_x));
+    const int cy = static_cast<int>(current.index / static_cast<std::uint32_t>(size_x));
+    for (int k = 0; k < 8; ++k) {
+      const int nx = cx + kDx[k];
+      const int ny = cy + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= size_x || ny >= size_y) continue;
+      const std::uint32_t next = index_of(nx, ny);
+      const double factor = step_factor_[cells[next]];
+      if (factor <= 0.0 || closed_[next] == generation_) continue;
+      const bool diagonal = k >= 4;
+      if (diagonal && !traversable(cells[index_of(nx, cy)]) && !traversable(cells[index_of(cx, ny)])) continue;
+      const double g = current.g + (diagonal ? std::numbers::sqrt2 : 1.0) * factor;
+      if (seen_[next] == generation_ && g >= g_[next]) continue;
+      seen_[next] = generation_;
+      g_[next] = g;
+      parent_[next] = current.index;
+      push(g + octile(gx - nx, gy - ny), g, next);
+    }
+  }
+  if (statistics != nullptr) statistics->expanded_cells = expanded;
+  if (!found) return Status::no_solution("no path from start to goal");
+
+  for (std::uint32_t i = goal_index;; i = parent_[i]) {
+    cell_path_.push_back(i);
+    if (i == start_index) break;
+  }
+  std::reverse(cell_path_.begin(), cell_path_.end());
+
+  // Poses: exact start, cell centres in between, exact goal.
+  const std::size_t n = std::max<std::size_t>(cell_path_.size(), 2);
+  path.resize(n);
+  path.front() = start;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const std::uint32_t c = cell_path_[i];
+    const Point2D p = costmap.map_to_world(static_cast<int>(c % static_cast<std::uint32_t>(size_x)),
+                                           static_cast<int>(c / static_cast<std::uint32_t>(size_x)));
+    path[i] = {p.x, p.y, 0.0};
+  }
+  path.back() = goal;
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double dx = path[i + 1].x - path[i].x;
+    const double dy = path[i + 1].y - path[i].y;
+    if (i > 0) path[i].theta = std::atan2(dy, dx);
+    length += std::hypot(dx, dy);
+  }
+  if (statistics != nullptr) {
+    statistics->cost = g_[goal_index] * costmap.resolution();
+    statistics->length_m = length;
+  }
+  return Status::ok();
+}
+
+}  // namespace hanav::plugins

@@ -1,0 +1,4 @@
+hanav_plugin(inflation
+  SOURCES inflation_layer.cpp
+  ENTRY plugin.cpp
+  TESTS test/inflation_test.cpp)
