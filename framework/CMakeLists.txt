@@ -10,6 +10,11 @@ add_library(hanav_framework STATIC
   config/node_schemas.cpp
   config/pipeline.cpp
   costmap/layered_costmap.cpp
+  optim/band.cpp
+  optim/band_problem.cpp
+  optim/band_planner.cpp
+  bench/bench_problems.cpp
+  bench/bench_runner.cpp
   pipeline/pipeline.cpp
   render/png.cpp
   render/map_svg.cpp)
@@ -22,7 +27,7 @@ target_compile_definitions(hanav_framework PRIVATE
   HANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   HANAV_INSTALL_CONFIG_RELATIVE="${CMAKE_INSTALL_DATADIR}/hanav/configs")
 
-add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp)
+add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp)
 target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS hanav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hanav/configs)

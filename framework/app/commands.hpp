@@ -32,6 +32,13 @@ struct PlanOptions {
 };
 int run_plan(const GlobalOptions& options, const PlanOptions& plan);
 
+struct BenchCommandOptions {
+  std::vector<std::string> solvers;  // empty: every registered solver
+  int repetitions = 20;
+  bool json = false;
+};
+int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench);
+
 // Sub-commands whose machinery arrives with a later issue: an honest error, exit 2.
 int run_not_yet(const std::string& command, const std::string& arrives_with);
 

@@ -36,6 +36,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--set", plan.sets, "override key.path=value (repeatable)");
   plan_cmd->add_flag("--json", plan.json, "metrics as one JSON document on standard output");
 
+  hanav::framework::app::BenchCommandOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "planning-cycle and solver benchmark on fixed problems");
+  bench_cmd->add_option("--solver", bench.solvers, "solver plugin to bench (repeatable; default: every solver)");
+  bench_cmd->add_option("--repetitions", bench.repetitions, "cycles per problem and solver")->check(CLI::Range(1, 100000));
+  bench_cmd->add_flag("--json", bench.json, "records as one JSON document on standard output");
+
   // Later issues: the commands exist now and say honestly what they wait for.
   std::vector<std::string> rest;
   struct Pending {
@@ -46,7 +52,6 @@ int main(int argc, char** argv) {
   const Pending pending[] = {
       {"run", "one simulated episode of a scenario", "the simulator (issue #4)"},
       {"eval", "repeated runs, metrics table, plots, report", "the simulator (issue #4)"},
-      {"bench", "planning-cycle and solver benchmark on fixed problems", "the band planner (issue #3)"},
       {"live", "real-time operation with DDS sources and a driver", "the DDS and driver work (a later issue)"},
   };
   std::vector<CLI::App*> pending_cmds;
@@ -68,9 +73,8 @@ int main(int argc, char** argv) {
 
   if (plugins->parsed()) return hanav::framework::app::run_plugins(global, json);
   if (validate->parsed()) return hanav::framework::app::run_validate(global, files, sets, json);
-  if (plan_cmd->parsed()) {
-    return hanav::framework::app::run_plan(global, plan);
-  }
+  if (plan_cmd->parsed()) return hanav::framework::app::run_plan(global, plan);
+  if (bench_cmd->parsed()) return hanav::framework::app::run_bench(global, bench);
   for (std::size_t i = 0; i < pending_cmds.size(); ++i) {
     if (pending_cmds[i]->parsed()) return hanav::framework::app::run_not_yet(pending[i].name, pending[i].arrives_with);
   }

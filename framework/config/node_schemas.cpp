@@ -43,6 +43,7 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::real("xy_goal_tolerance", 0.2).unit("m").range(0.0, 10.0).doc("goal reached within this distance"),
       ParamSpec::real("yaw_goal_tolerance", 0.2).unit("rad").range(0.0, 7.0).doc("goal reached within this heading error"),
       ParamSpec::integer("feasibility_check_poses", 5).range(0, 1000).doc("first poses checked on the costmap"),
+      ParamSpec::integer("control_look_ahead_poses", 1).range(1, 100).doc("poses used to compute the command"),
       ParamSpec::real("solve_budget_ms", 50.0).unit("ms").range(0.1, 10000.0).doc("deadline of one solve"),
   };
   return schema;

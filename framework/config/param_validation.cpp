@@ -188,6 +188,15 @@ Params validate_params(const YAML::Node& block, const YAML::Node& anchor, const 
   return params;
 }
 
+Status default_params(const ParamSchema& schema, Params& out) {
+  out = Params();
+  for (const auto& spec : schema.specs()) {
+    if (!spec.default_value) return Status::invalid(fmt::format("parameter '{}' is required and has no default", spec.name));
+    out.set(spec.name, *spec.default_value);
+  }
+  return Status::ok();
+}
+
 bool check_keys(const YAML::Node& map, std::initializer_list<KeyRule> rules, const std::string& key_prefix,
                 const std::string& what, const ValidationContext& context) {
   if (!map.IsMap()) {

@@ -9,6 +9,7 @@
 
 #include "framework/config/yaml_file.hpp"
 #include "hanav/params.hpp"
+#include "hanav/status.hpp"
 
 namespace hanav::framework {
 
@@ -36,6 +37,10 @@ bool check_keys(const YAML::Node& map, std::initializer_list<KeyRule> rules, con
                 const std::string& what, const ValidationContext& context);
 
 std::string join_key(const std::string& prefix, const std::string& key);
+
+// Every parameter at its default (for plugins built from code, e.g. by `hanav bench`); fails when the
+// schema has a required parameter.
+Status default_params(const ParamSchema& schema, Params& out);
 
 // Formats a parameter value for messages and listings ("0.55", "true", "[1, 2]", "\"text\"").
 std::string format_param_value(const ParamValue& value);

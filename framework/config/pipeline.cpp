@@ -9,6 +9,7 @@
 
 #include "framework/config/param_validation.hpp"
 #include "framework/config/robot_profile.hpp"
+#include "hanav/solver.hpp"
 
 namespace hanav::framework {
 
@@ -361,7 +362,10 @@ class PipelineValidator {
     for (std::size_t i = 0; i < terms.size(); ++i) {
       const std::string k = fmt::format("{}.terms.{}", key, i);
       const YAML::Node t = terms[i];
-      if (!check_keys(t, {{"plugin", true}, {"weight"}, {"enabled"}, {"role"}, {"params"}}, k, "a term", ctx_)) continue;
+      if (!check_keys(t, {{"plugin", true}, {"weight"}, {"enabled"}, {"role"}, {"adaptive_weight"}, {"params"}}, k,
+                      "a term", ctx_)) {
+        continue;
+      }
       TermUse use;
       if (const auto w = t["weight"]) {
         try {
@@ -375,12 +379,33 @@ class PipelineValidator {
         if (e.IsScalar() && (e.Scalar() == "true" || e.Scalar() == "false")) use.enabled = e.Scalar() == "true";
         else ctx_.error(e, k + ".enabled", "enabled must be true or false");
       }
+      if (const auto a = t["adaptive_weight"]) {
+        if (a.IsScalar() && (a.Scalar() == "true" || a.Scalar() == "false")) use.adaptive_weight = a.Scalar() == "true";
+        else ctx_.error(a, k + ".adaptive_weight", "adaptive_weight must be true or false");
+      }
       if (const auto r = t["role"]) {
         if (r.IsScalar() && r.Scalar() == "penalty") use.role = TermRole::kPenalty;
         else if (r.IsScalar() && r.Scalar() == "constraint") use.role = TermRole::kConstraint;
         else ctx_.error(r, k + ".role", "role must be penalty or constraint");
       }
       if (parse_plugin_params(t, k, PluginKind::kTerm, use)) node.terms.push_back(std::move(use));
+    }
+    check_solver_capabilities(n, key, node);
+  }
+
+  // A solver must be able to do what the terms ask of it (constraints), checked on an instance.
+  void check_solver_capabilities(const YAML::Node& n, const std::string& key, const NodeSpec& node) {
+    if (!node.solver) return;
+    PluginPtr<Solver> solver;
+    if (!registry_.create<Solver>(node.solver->plugin, solver)) return;
+    const SolverCapabilities caps = solver->capabilities();
+    for (std::size_t i = 0; i < node.terms.size(); ++i) {
+      if (node.terms[i].role == TermRole::kConstraint && !caps.constraints) {
+        ctx_.error(n["terms"][i]["role"], fmt::format("{}.terms.{}.role", key, i),
+                   fmt::format("term '{}' has role constraint, but solver '{}' cannot handle constraints (it is "
+                               "least-squares only); use role: penalty or a solver with constraints, e.g. ipopt",
+                               node.terms[i].plugin, node.solver->plugin));
+      }
     }
   }
 

@@ -36,6 +36,7 @@ struct TermUse : PluginUse {
   double weight = 1.0;
   bool enabled = true;
   TermRole role = TermRole::kPenalty;
+  bool adaptive_weight = false;  // weight grows by weight_adapt_factor per outer iteration (TEB obstacles)
 };
 
 struct NodeSpec {

@@ -67,11 +67,29 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
         p->sinks_[id] = std::move(sink);
         break;
       }
-      case NodeKind::kBandPlanner:
+      case NodeKind::kBandPlanner: {
+        std::vector<optim::PlannerTerm> terms;
+        for (const TermUse& use : node.terms) {
+          if (!use.enabled) continue;
+          PluginPtr<Term> term;
+          if (Status s = create_configured(registry, use, p->spec_.robot, p->hosts_, term); !s) return s;
+          terms.push_back({use.instance, std::move(term), use.weight, use.role == TermRole::kConstraint, use.adaptive_weight});
+        }
+        PluginPtr<Solver> solver;
+        if (Status s = create_configured(registry, *node.solver, p->spec_.robot, p->hosts_, solver); !s) return s;
+        auto planner = std::make_unique<optim::BandPlanner>();
+        if (Status s = planner->configure(optim::BandPlannerSettings::from(node.params), p->spec_.robot, std::move(terms),
+                                          std::move(solver), node.solver->plugin);
+            !s) {
+          return Status(s.code(), fmt::format("node '{}': {}", id, s.message()));
+        }
+        p->band_planners_[id] = std::move(planner);
+        break;
+      }
       case NodeKind::kPredictors:
       case NodeKind::kModePolicy:
-        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the band planner (issue #3); this "
-                                                   "build can validate them but not run them", id, to_string(node.kind)));
+        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the human-aware planning issues; "
+                                                   "this build can validate them but not run them", id, to_string(node.kind)));
       case NodeKind::kDriver:
       case NodeKind::kSource:
         return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the simulator (issue #4); this build "
@@ -85,6 +103,11 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
 LayeredCostmap* Pipeline::costmap(const std::string& node_id) {
   const auto it = costmaps_.find(node_id);
   return it == costmaps_.end() ? nullptr : it->second.get();
+}
+
+optim::BandPlanner* Pipeline::band_planner(const std::string& node_id) {
+  const auto it = band_planners_.find(node_id);
+  return it == band_planners_.end() ? nullptr : it->second.get();
 }
 
 GlobalPlanner* Pipeline::global_planner(const std::string& node_id) {

@@ -1,8 +1,8 @@
 // A pipeline built from a validated PipelineSpec: plugin instances created and configured.
 //
-// This issue's host builds costmap, global_planner and sink nodes. The other node kinds arrive
-// with the band planner (band_planner, predictors, mode_policy) and the simulator (driver,
-// source); building a pipeline that contains one fails with kNotImplemented naming the node.
+// This host builds costmap, global_planner, band_planner and sink nodes. predictors and
+// mode_policy nodes arrive with the human-aware issues, driver and source with the simulator;
+// building a pipeline that contains one fails with kNotImplemented naming the node.
 #pragma once
 
 #include <map>
@@ -12,6 +12,7 @@
 
 #include "framework/config/pipeline.hpp"
 #include "framework/costmap/layered_costmap.hpp"
+#include "framework/optim/band_planner.hpp"
 #include "framework/pipeline/plugin_host_impl.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
 #include "hanav/global_planner.hpp"
@@ -27,6 +28,7 @@ class Pipeline {
   [[nodiscard]] const PipelineSpec& spec() const { return spec_; }
   LayeredCostmap* costmap(const std::string& node_id);
   GlobalPlanner* global_planner(const std::string& node_id);
+  optim::BandPlanner* band_planner(const std::string& node_id);
   // The first node of a kind in topological order, or empty.
   [[nodiscard]] std::string first_node(NodeKind kind) const;
   // Every sink, in topological order.
@@ -39,6 +41,7 @@ class Pipeline {
   std::map<std::string, std::unique_ptr<LayeredCostmap>> costmaps_;
   std::map<std::string, PluginPtr<GlobalPlanner>> planners_;
   std::map<std::string, PluginPtr<Sink>> sinks_;
+  std::map<std::string, std::unique_ptr<optim::BandPlanner>> band_planners_;
 };
 
 }  // namespace hanav::framework

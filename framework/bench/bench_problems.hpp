@@ -1,0 +1,30 @@
+// The fixed, seeded planning problems of `hanav bench` and the Google Benchmark target
+// (issue #3): straight, L-turn and a corridor with pillars; bands of about 50 and 100 poses;
+// 0, 2 and 5 humans as constant-velocity dynamic obstacles.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hanav/costmap.hpp"
+#include "hanav/world.hpp"
+
+namespace hanav::framework::bench {
+
+struct BenchProblem {
+  std::string name;       // e.g. "corridor_pillars/100/5"
+  std::string layout;     // straight | l_turn | corridor_pillars
+  int target_poses = 50;  // approximate band size after optimisation
+  int humans = 0;
+  Path path;              // global path, 0.1 m spacing
+  Costmap costmap;        // lethal cells only, 0.1 m
+  WorldSnapshot world;    // robot at the path's start, humans walking towards it
+};
+
+// All problems in a fixed order. Deterministic: no clock, a fixed-seed generator of our own.
+std::vector<BenchProblem> make_bench_problems();
+
+// Robot limits used by every bench problem (PR2 limits as a differential drive).
+RobotLimits bench_robot();
+
+}  // namespace hanav::framework::bench

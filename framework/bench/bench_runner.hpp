@@ -1,0 +1,50 @@
+// Runs the bench problems with a solver and the standard robot term set, and summarises the
+// planning-cycle times (issue #3 "hanav bench"; metric definitions in performance.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "framework/bench/bench_problems.hpp"
+#include "framework/optim/band_planner.hpp"
+#include "framework/plugin_host/plugin_registry.hpp"
+
+namespace hanav::framework::bench {
+
+struct BenchRecord {
+  std::string problem;
+  std::string solver;
+  int poses = 0;            // band size after the last repetition
+  int humans = 0;
+  double median_ms = 0.0;   // one planning cycle: outer x inner iterations, from a fresh band
+  double p95_ms = 0.0;
+  double max_ms = 0.0;
+  int iterations = 0;       // solver iterations of one cycle (all outer iterations)
+  double final_cost = 0.0;  // sum of squared weighted residuals at the end of the cycle
+  double max_violation = 0.0;  // largest excess over the velocity / acceleration limits on the band
+  std::string status;       // "ok" or the planner's failure message
+};
+
+struct BenchOptions {
+  int repetitions = 20;
+  int outer_iterations = 4;
+  int inner_iterations = 5;
+};
+
+// Creates a band planner with `solver` and the standard terms (velocity, acceleration,
+// kinematics_diff_drive, time_optimal, obstacle, dynamic_obstacle) from `registry`.
+Status make_bench_planner(const PluginRegistry& registry, const std::string& solver, const BenchOptions& options,
+                          optim::BandPlanner& planner, std::vector<std::unique_ptr<PluginHost>>& hosts);
+
+// One plan() call on `problem` from a fresh band.
+optim::PlanResult plan_once(optim::BandPlanner& planner, const BenchProblem& problem);
+
+std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::vector<std::string>& solvers,
+                                   const BenchOptions& options, Status& status);
+
+// Largest excess of the band's velocities and accelerations over `robot`'s limits (0 = feasible).
+double max_limit_violation(const optim::Band& band, const RobotLimits& robot);
+
+std::string markdown_table(const std::vector<BenchRecord>& records);
+
+}  // namespace hanav::framework::bench

@@ -1,0 +1,281 @@
+#include "framework/optim/band_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/plugin_host/guard.hpp"
+
+namespace hanav::framework::optim {
+
+namespace {
+
+bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+BandPlannerSettings BandPlannerSettings::from(const Params& p) {
+  BandPlannerSettings s;
+  s.dt_ref = p.real("dt_ref");
+  s.dt_hysteresis = p.real("dt_hysteresis");
+  s.min_samples = static_cast<int>(p.integer("min_samples"));
+  s.max_samples = static_cast<int>(p.integer("max_samples"));
+  s.init_skip_distance = p.real("init_skip_distance");
+  s.inner_iterations = static_cast<int>(p.integer("inner_iterations"));
+  s.outer_iterations = static_cast<int>(p.integer("outer_iterations"));
+  s.penalty_epsilon = p.real("penalty_epsilon");
+  s.weight_adapt_factor = p.real("weight_adapt_factor");
+  s.warm_start = p.boolean("warm_start");
+  s.force_reinit_new_goal_dist = p.real("force_reinit_new_goal_dist");
+  s.force_reinit_new_goal_angular = p.real("force_reinit_new_goal_angular");
+  s.max_global_plan_lookahead_dist = p.real("max_global_plan_lookahead_dist");
+  s.xy_goal_tolerance = p.real("xy_goal_tolerance");
+  s.yaw_goal_tolerance = p.real("yaw_goal_tolerance");
+  s.feasibility_check_poses = static_cast<int>(p.integer("feasibility_check_poses"));
+  s.control_look_ahead_poses = static_cast<int>(p.integer("control_look_ahead_poses"));
+  s.solve_budget_ms = p.real("solve_budget_ms");
+  return s;
+}
+
+Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLimits& robot,
+                              std::vector<PlannerTerm> terms, PluginPtr<Solver> solver, std::string solver_name) {
+  settings_ = settings;
+  robot_ = robot;
+  terms_ = std::move(terms);
+  solver_ = std::move(solver);
+  solver_name_ = std::move(solver_name);
+  band_.clear();
+  if (!solver_) return Status::invalid("band planner: no solver");
+  if (settings_.max_samples < settings_.min_samples) {
+    return Status::invalid("band planner: max_samples must not be below min_samples");
+  }
+  const SolverCapabilities caps = solver_->capabilities();
+  for (const PlannerTerm& t : terms_) {
+    const TermSignature s = t.term->signature();
+    if (s.window < 1 || s.window > 4 || s.residuals < 1 || s.residuals > 16) {
+      return Status::invalid(fmt::format("term '{}': unsupported signature (window {} must be 1..4, residuals {} must be "
+                                         "1..16)", t.name, s.window, s.residuals));
+    }
+    if (t.constraint && !caps.constraints) {
+      return Status::invalid(fmt::format("term '{}' has role constraint, but solver '{}' cannot handle constraints (it "
+                                         "is least-squares only); use role: penalty or a solver with constraints, e.g. "
+                                         "ipopt", t.name, solver_name_));
+    }
+  }
+  return Status::ok();
+}
+
+PlanResult BandPlanner::fail(PlanResult result, Status status) {
+  band_.clear();  // the next cycle starts clean
+  result.status = std::move(status);
+  result.command = {};
+  result.band.clear();
+  result.trajectory.clear();
+  return result;
+}
+
+void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
+  // The robot pose, then the global path up to the look-ahead distance (TEB pruneGlobalPlan /
+  // transformGlobalPlan: skip the part already behind the robot, the nearest point first).
+  const Path& path = *request.global_path;
+  std::size_t nearest = 0;
+  double best = 1e300;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double d = std::hypot(path[i].x - request.robot.pose.x, path[i].y - request.robot.pose.y);
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  out.clear();
+  out.push_back(request.robot.pose);
+  double travelled = 0.0;
+  for (std::size_t i = nearest; i < path.size(); ++i) {
+    const Pose2D& prev = out.back();
+    travelled += std::hypot(path[i].x - prev.x, path[i].y - prev.y);
+    out.push_back(path[i]);
+    if (travelled > settings_.max_global_plan_lookahead_dist) break;
+  }
+  if (out.size() < 2 || (out.size() == 2 && std::hypot(out[1].x - out[0].x, out[1].y - out[0].y) < 1e-9)) {
+    out.resize(1);
+    out.push_back(request.goal);
+  }
+  // The local goal keeps the goal's heading when it is the navigation goal, else faces along the path.
+  Pose2D& last = out.back();
+  if (std::hypot(last.x - request.goal.x, last.y - request.goal.y) > 1e-6) {
+    const Pose2D& before = out[out.size() - 2];
+    last.theta = std::atan2(last.y - before.y, last.x - before.x);
+  } else {
+    last.theta = request.goal.theta;
+  }
+}
+
+bool BandPlanner::warm_start(const Pose2D& start, const Pose2D& goal) {
+  if (!settings_.warm_start || band_.size() < 2) return false;
+  const Knot& g = band_.back();
+  if (std::hypot(g.x - goal.x, g.y - goal.y) >= settings_.force_reinit_new_goal_dist ||
+      std::abs(normalize_angle(g.theta - goal.theta)) >= settings_.force_reinit_new_goal_angular) {
+    return false;
+  }
+  // TEB updateAndPruneTEB: drop the poses the robot has passed (look ahead at most 10, stop at the
+  // first increase of distance), then pin the start and the goal.
+  const int n = static_cast<int>(band_.size());
+  const int look = std::min(n - settings_.min_samples, 10);
+  int nearest = 0;
+  double best = std::hypot(band_[0].x - start.x, band_[0].y - start.y);
+  for (int i = 1; i <= look; ++i) {
+    const double d = std::hypot(band_[static_cast<std::size_t>(i)].x - start.x, band_[static_cast<std::size_t>(i)].y - start.y);
+    if (d > best) break;
+    best = d;
+    nearest = i;
+  }
+  if (nearest > 0) band_.erase(band_.begin() + 1, band_.begin() + nearest + 1 > band_.end() - 1 ? band_.end() - 1 : band_.begin() + nearest + 1);
+  band_.front().x = start.x;
+  band_.front().y = start.y;
+  band_.front().theta = start.theta;
+  band_.back() = {goal.x, goal.y, goal.theta, 0.0};
+  return band_.size() >= 2;
+}
+
+Twist2D BandPlanner::command_from_band() const {
+  // TEB extractVelocity over the first `control_look_ahead_poses` segments.
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, settings_.control_look_ahead_poses)),
+                                              band_.size() - 1);
+  double dt = 0.0;
+  for (std::size_t i = 0; i < k; ++i) dt += band_[i].dt;
+  dt = std::max(dt, 1e-3);
+  const Knot& a = band_[0];
+  const Knot& b = band_[k];
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double c = std::cos(a.theta), s = std::sin(a.theta);
+  Twist2D cmd;
+  if (robot_.holonomic()) {
+    cmd.vx = (c * dx + s * dy) / dt;
+    cmd.vy = (-s * dx + c * dy) / dt;
+  } else {
+    // Signed speed: forward when the displacement points along the heading.
+    const double forward = c * dx + s * dy;
+    cmd.vx = std::hypot(dx, dy) / dt * (forward >= 0.0 ? 1.0 : -1.0);
+  }
+  cmd.omega = normalize_angle(b.theta - a.theta) / dt;
+  cmd.vx = std::clamp(cmd.vx, -robot_.max_vel_x_backwards, robot_.max_vel_x);
+  cmd.vy = std::clamp(cmd.vy, -robot_.max_vel_y, robot_.max_vel_y);
+  cmd.omega = std::clamp(cmd.omega, -robot_.max_vel_theta, robot_.max_vel_theta);
+  return cmd;
+}
+
+Status BandPlanner::check_feasible(const Costmap& costmap) const {
+  // TEB isTrajectoryFeasible: the first poses may not touch lethal or inscribed cells (the
+  // inflation layer marks cells closer than the footprint radius as inscribed).
+  const int n = std::min(static_cast<int>(band_.size()), settings_.feasibility_check_poses);
+  for (int i = 0; i < n; ++i) {
+    const Knot& k = band_[static_cast<std::size_t>(i)];
+    const std::uint8_t c = costmap.cost_at(k.x, k.y);
+    if (c >= cost::kInscribed && c != cost::kUnknown) {
+      return Status::no_solution(fmt::format("trajectory not feasible: pose {} at ({:.2f}, {:.2f}) is in collision (cost {})",
+                                             i, k.x, k.y, c));
+    }
+  }
+  return Status::ok();
+}
+
+PlanResult BandPlanner::plan(const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  // Bad input: a failure status and a zero command, never a crash.
+  if (request.global_path == nullptr || request.global_path->size() < 2) {
+    return fail(std::move(result), Status::invalid("band planner: the global path needs at least two poses"));
+  }
+  for (const Pose2D& p : *request.global_path) {
+    if (!finite(p)) return fail(std::move(result), Status::invalid("band planner: the global path contains NaN or infinity"));
+  }
+  if (!finite(request.robot.pose) || !finite(request.robot.velocity) || !finite(request.goal)) {
+    return fail(std::move(result), Status::invalid("band planner: the robot state or the goal contains NaN or infinity"));
+  }
+  if (robot_.max_vel_x < 0.01 || robot_.max_vel_theta <= 0.0) {
+    return fail(std::move(result), Status::invalid("band planner: the robot's velocity limits are zero (max_vel_x < 0.01)"));
+  }
+  const double goal_distance = std::hypot(request.goal.x - request.robot.pose.x, request.goal.y - request.robot.pose.y);
+  const double goal_angle = std::abs(normalize_angle(request.goal.theta - request.robot.pose.theta));
+  if (goal_distance <= settings_.xy_goal_tolerance && goal_angle <= settings_.yaw_goal_tolerance) {
+    band_.clear();
+    result.status = Status::ok();
+    result.goal_reached = true;
+    result.plan_time_ms = ms_since(t0);
+    return result;
+  }
+  local_path(request, local_);
+  const Pose2D& local_goal = local_.back();
+  if (std::hypot(local_goal.x - local_.front().x, local_goal.y - local_.front().y) < 1e-6 &&
+      std::abs(normalize_angle(local_goal.theta - local_.front().theta)) < 1e-6) {
+    return fail(std::move(result), Status::invalid("band planner: the goal equals the start"));
+  }
+  if (!warm_start(request.robot.pose, local_goal)) {
+    init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
+  }
+  const ResizeOptions resize{settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples};
+  const auto deadline = t0 + std::chrono::microseconds(static_cast<long>(settings_.solve_budget_ms * 1000.0));
+  double multiplier = 1.0;
+  for (int outer = 0; outer < settings_.outer_iterations; ++outer) {
+    auto_resize(band_, resize);
+    TermCycle cycle;
+    cycle.world = request.world;
+    cycle.costmap = request.costmap;
+    cycle.human_predictions = request.predictions;
+    cycle.via_points = request.via_points;
+    cycle.robot = &robot_;
+    cycle.start_velocity = request.robot.velocity;
+    cycle.goal_velocity = request.goal_velocity;
+    cycle.robot_band = band_;
+    cycle.penalty_epsilon = settings_.penalty_epsilon;
+    bound_.clear();
+    for (PlannerTerm& t : terms_) {
+      Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
+      if (!s) return fail(std::move(result), Status(s.code(), fmt::format("term '{}': {}", t.name, s.message())));
+      bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
+    }
+    std::span<HumanBand> no_humans;
+    problem_.build(band_, no_humans, bound_);
+    SolveOptions options;
+    options.max_iterations = settings_.inner_iterations;
+    options.deadline = deadline;
+    const SolveResult solved = solver_->solve(problem_, options);
+    result.last_solve = solved;
+    result.solver_iterations += solved.iterations;
+    if (solved.status == SolveStatus::kNumericalFailure || solved.status == SolveStatus::kInvalidProblem) {
+      return fail(std::move(result), Status(StatusCode::kNumericalFailure,
+                                            fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))));
+    }
+    problem_.commit();
+    result.final_cost = solved.final_cost;
+    multiplier *= settings_.weight_adapt_factor;
+    if (solved.status == SolveStatus::kDeadline) break;
+  }
+  for (const Knot& k : band_) {
+    if (!std::isfinite(k.x) || !std::isfinite(k.y) || !std::isfinite(k.theta) || !std::isfinite(k.dt)) {
+      return fail(std::move(result), Status(StatusCode::kNumericalFailure, "band planner: the optimised band contains NaN"));
+    }
+  }
+  if (request.costmap != nullptr) {
+    if (Status s = check_feasible(*request.costmap); !s) return fail(std::move(result), std::move(s));
+  }
+  result.command = command_from_band();
+  result.band = band_;
+  double t = 0.0;
+  result.trajectory.reserve(band_.size());
+  for (const Knot& k : band_) {
+    result.trajectory.push_back({{k.x, k.y, k.theta}, {}, t});
+    t += k.dt;
+  }
+  result.status = Status::ok();
+  result.plan_time_ms = ms_since(t0);
+  return result;
+}
+
+}  // namespace hanav::framework::optim

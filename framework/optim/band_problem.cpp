@@ -1,0 +1,346 @@
+#include "framework/optim/band_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hanav/sdk/jacobian.hpp"
+
+namespace hanav::framework::optim {
+
+namespace {
+constexpr int kMaxResiduals = 16;
+constexpr int kMaxColumns = 4 * 8;
+}  // namespace
+
+int BandProblem::var_index(const KnotRef& k, int component) const {
+  return band_var_[static_cast<std::size_t>(k.band)][static_cast<std::size_t>(4 * k.index + component)];
+}
+
+int BandProblem::group_of(const KnotRef& k) const {
+  return band_group_[static_cast<std::size_t>(k.band)][static_cast<std::size_t>(k.index)];
+}
+
+void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<const BoundTerm> terms) {
+  robot_ = &robot;
+  humans_.assign(humans.begin(), humans.end());
+  terms_.assign(terms.begin(), terms.end());
+  signatures_.clear();
+  for (const auto& t : terms_) signatures_.push_back(t.term->signature());
+  x_.clear();
+  groups_.clear();
+  band_var_.assign(1 + humans_.size(), {});
+  band_group_.assign(1 + humans_.size(), {});
+  for (int b = 0; b < static_cast<int>(band_var_.size()); ++b) {
+    const Band& knots = band(b);
+    const int n = static_cast<int>(knots.size());
+    auto& vars = band_var_[static_cast<std::size_t>(b)];
+    auto& grp = band_group_[static_cast<std::size_t>(b)];
+    vars.assign(static_cast<std::size_t>(4 * n), -1);
+    grp.assign(static_cast<std::size_t>(n), -1);
+    for (int i = 0; i < n - 1; ++i) {
+      const Knot& k = knots[static_cast<std::size_t>(i)];
+      VariableGroup g;
+      g.offset = static_cast<int>(x_.size());
+      if (i == 0) {  // fixed start pose: only dt_0 is free
+        vars[3] = static_cast<int>(x_.size());
+        x_.push_back(k.dt);
+        g.size = 1;
+      } else {
+        const double values[4] = {k.x, k.y, k.theta, k.dt};
+        for (int c = 0; c < 4; ++c) {
+          vars[static_cast<std::size_t>(4 * i + c)] = static_cast<int>(x_.size());
+          x_.push_back(values[c]);
+        }
+        g.size = 4;
+        g.angle_index = 2;
+      }
+      grp[static_cast<std::size_t>(i)] = static_cast<int>(groups_.size());
+      groups_.push_back(g);
+    }
+  }
+  blocks_.clear();
+  for (int pass = 0; pass < 2; ++pass) {  // residual blocks first, then constraint blocks
+    for (int t = 0; t < static_cast<int>(terms_.size()); ++t) {
+      if (terms_[static_cast<std::size_t>(t)].constraint == (pass == 1)) add_windows(t, signatures_[static_cast<std::size_t>(t)], pass == 1);
+    }
+    if (pass == 0) residual_blocks_ = static_cast<int>(blocks_.size());
+  }
+  num_residuals_ = 0;
+  num_constraints_ = 0;
+  jac_rows_.clear();
+  jac_cols_.clear();
+  con_rows_.clear();
+  con_cols_.clear();
+  for (Block& b : blocks_) {
+    int& row = b.constraint ? num_constraints_ : num_residuals_;
+    auto& rows = b.constraint ? con_rows_ : jac_rows_;
+    auto& cols = b.constraint ? con_cols_ : jac_cols_;
+    b.row = row;
+    b.jac_offset = static_cast<int>(rows.size());
+    for (int r = 0; r < b.rows; ++r) {
+      for (int k = 0; k < b.knots; ++k) {
+        for (int c = 0; c < 4; ++c) {
+          const int v = var_index(b.knot[k], c);
+          if (v < 0) continue;
+          rows.push_back(row + r);
+          cols.push_back(v);
+        }
+      }
+    }
+    row += b.rows;
+  }
+  saved_ = x_;
+  scratch_jac_.assign(kMaxResiduals * kMaxColumns, 0.0);
+  scratch_res_.assign(kMaxResiduals, 0.0);
+  scratch_plus_.assign(kMaxResiduals, 0.0);
+  scratch_minus_.assign(kMaxResiduals, 0.0);
+  ++version_;
+}
+
+void BandProblem::add_windows(int term_index, const TermSignature& sig, bool constraint) {
+  const auto starts = [&](int n, auto&& add) {
+    const int w = sig.window;
+    if (n < w || w < 1) return;
+    switch (sig.placement) {
+      case TermPlacement::kEveryWindow:
+        for (int s = 0; s + w <= n; ++s) add(s);
+        break;
+      case TermPlacement::kInterior:
+        for (int s = 1; s + w - 1 <= n - 2; ++s) add(s);
+        break;
+      case TermPlacement::kStart: add(0); break;
+      case TermPlacement::kGoal: add(n - w); break;
+    }
+  };
+  const int robot_n = static_cast<int>(robot_->size());
+  switch (sig.bands) {
+    case TermBands::kRobot:
+      starts(robot_n, [&](int s) { add_block(term_index, sig, constraint, 0, s, -1, 0); });
+      break;
+    case TermBands::kHuman:
+      for (int h = 0; h < static_cast<int>(humans_.size()); ++h) {
+        const int n = static_cast<int>(humans_[static_cast<std::size_t>(h)].knots->size());
+        starts(n, [&](int s) { add_block(term_index, sig, constraint, 1 + h, s, -1, 0); });
+      }
+      break;
+    case TermBands::kRobotAndHuman:
+      for (int h = 0; h < static_cast<int>(humans_.size()); ++h) {
+        const int n = std::min(robot_n, static_cast<int>(humans_[static_cast<std::size_t>(h)].knots->size()));
+        starts(n, [&](int s) { add_block(term_index, sig, constraint, 0, s, h, s); });
+      }
+      break;
+  }
+}
+
+void BandProblem::add_block(int term_index, const TermSignature& sig, bool constraint, int band_index, int start,
+                            int human_band, int human_start) {
+  Block b;
+  b.term = term_index;
+  b.constraint = constraint;
+  b.rows = sig.residuals;
+  b.first_index = start;
+  const Band& knots = band(band_index);
+  b.band_size = static_cast<int>(knots.size());
+  for (int i = 0; i < start; ++i) b.time_at_first += knots[static_cast<std::size_t>(i)].dt;
+  for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {band_index, start + i};
+  b.robot_knots = band_index == 0 ? sig.window : 0;
+  if (band_index > 0) b.human = band_index - 1;
+  if (human_band >= 0) {
+    b.human = human_band;
+    for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {1 + human_band, human_start + i};
+  }
+  for (int k = 0; k < b.knots; ++k) {
+    const int g = group_of(b.knot[k]);
+    if (g >= 0) b.groups.push_back(g);
+  }
+  if (b.groups.empty()) return;  // nothing to optimise in this window
+  blocks_.push_back(std::move(b));
+}
+
+bool BandProblem::evaluate(const Block& b, const double* x, std::span<const double* const> group_values,
+                           double* residuals, double* full) {
+  Knot knots[kMaxWindowKnots];
+  int group_position = 0;
+  for (int k = 0; k < b.knots; ++k) {
+    const KnotRef& ref = b.knot[k];
+    const Knot& stored = band(ref.band)[static_cast<std::size_t>(ref.index)];
+    double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
+    const bool has_group = group_of(ref) >= 0;
+    for (int c = 0; c < 4; ++c) {
+      const int var = var_index(ref, c);
+      if (var < 0) continue;
+      if (!group_values.empty()) {
+        v[c] = group_values[static_cast<std::size_t>(group_position)][ref.index == 0 ? 0 : c];
+      } else {
+        v[c] = x[var];
+      }
+    }
+    if (has_group) ++group_position;
+    knots[k] = {v[0], v[1], v[2], v[3]};
+  }
+  // Robot knots first, then human knots (robot-only, human-only or robot-and-human windows).
+  TermInput in;
+  in.robot = std::span<const Knot>(knots, static_cast<std::size_t>(b.robot_knots));
+  in.human = std::span<const Knot>(knots + b.robot_knots, static_cast<std::size_t>(b.knots - b.robot_knots));
+  in.first_index = b.first_index;
+  in.band_size = b.band_size;
+  in.time_at_first = b.time_at_first;
+  if (b.human >= 0) {
+    in.human_id = humans_[static_cast<std::size_t>(b.human)].human_id;
+    in.human_radius = humans_[static_cast<std::size_t>(b.human)].radius;
+  }
+  const BoundTerm& t = terms_[static_cast<std::size_t>(b.term)];
+  const TermSignature& sig = signatures_[static_cast<std::size_t>(b.term)];
+  std::span<double> r(residuals, static_cast<std::size_t>(b.rows));
+  const bool analytic = sig.analytic_jacobian;
+  if (!t.term->evaluate(in, r, full != nullptr && analytic ? full : nullptr)) return false;
+  if (full != nullptr && !analytic) {
+    Knot robot_scratch[kMaxWindowKnots];
+    Knot human_scratch[kMaxWindowKnots];
+    std::copy(in.robot.begin(), in.robot.end(), robot_scratch);
+    std::copy(in.human.begin(), in.human.end(), human_scratch);
+    if (!sdk::numeric_jacobian(*t.term, in, std::span<Knot>(robot_scratch, in.robot.size()),
+                               std::span<Knot>(human_scratch, in.human.size()),
+                               std::span<double>(scratch_plus_.data(), r.size()),
+                               std::span<double>(scratch_minus_.data(), r.size()), full)) {
+      return false;
+    }
+  }
+  const double scale = b.constraint ? 1.0 : std::sqrt(t.weight);
+  for (double& v : r) {
+    if (!std::isfinite(v)) return false;
+    v *= scale;
+  }
+  if (full != nullptr) {
+    const int n = b.rows * 4 * b.knots;
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(full[i])) return false;
+      full[i] *= scale;
+    }
+  }
+  return true;
+}
+
+void BandProblem::set_values(std::span<const double> values) { std::copy(values.begin(), values.end(), x_.begin()); }
+
+void BandProblem::apply_update(std::span<const double> delta) {
+  for (std::size_t i = 0; i < x_.size(); ++i) x_[i] += delta[i];
+  for (const VariableGroup& g : groups_) {
+    if (g.angle_index >= 0) {
+      double& a = x_[static_cast<std::size_t>(g.offset + g.angle_index)];
+      a = normalize_angle(a);
+    }
+  }
+}
+
+bool BandProblem::residuals(std::span<double> out) {
+  for (int i = 0; i < residual_blocks_; ++i) {
+    const Block& b = blocks_[static_cast<std::size_t>(i)];
+    if (!evaluate(b, x_.data(), {}, out.data() + b.row, nullptr)) return false;
+  }
+  return true;
+}
+
+void BandProblem::jacobian_structure(std::span<int> rows, std::span<int> cols) const {
+  std::copy(jac_rows_.begin(), jac_rows_.end(), rows.begin());
+  std::copy(jac_cols_.begin(), jac_cols_.end(), cols.begin());
+}
+
+bool BandProblem::jacobian_values(std::span<double> values) {
+  for (int i = 0; i < residual_blocks_; ++i) {
+    const Block& b = blocks_[static_cast<std::size_t>(i)];
+    double* full = scratch_jac_.data();
+    if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
+    int pos = b.jac_offset;
+    const int columns = 4 * b.knots;
+    for (int r = 0; r < b.rows; ++r)
+      for (int k = 0; k < b.knots; ++k)
+        for (int c = 0; c < 4; ++c)
+          if (var_index(b.knot[k], c) >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
+  }
+  return true;
+}
+
+int BandProblem::num_blocks() const { return residual_blocks_; }
+
+ResidualBlock BandProblem::block(int index) const {
+  const Block& b = blocks_[static_cast<std::size_t>(index)];
+  return {b.row, b.rows, b.groups};
+}
+
+bool BandProblem::evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
+                                 double* jacobian) {
+  const Block& b = blocks_[static_cast<std::size_t>(index)];
+  double* full = jacobian != nullptr ? scratch_jac_.data() : nullptr;
+  if (!evaluate(b, x_.data(), group_values, residuals, full)) return false;
+  if (jacobian == nullptr) return true;
+  int total = 0;
+  for (int g : b.groups) total += groups_[static_cast<std::size_t>(g)].size;
+  const int columns = 4 * b.knots;
+  for (int r = 0; r < b.rows; ++r) {
+    int col = 0;
+    for (int k = 0; k < b.knots; ++k)
+      for (int c = 0; c < 4; ++c)
+        if (var_index(b.knot[k], c) >= 0) jacobian[r * total + col++] = full[r * columns + 4 * k + c];
+  }
+  return true;
+}
+
+void BandProblem::constraint_bounds(std::span<double> lower, std::span<double> upper) const {
+  // A constraint term's residual is a penalty (>= 0, zero where the limit holds): require it to be 0.
+  std::fill(lower.begin(), lower.end(), -std::numeric_limits<double>::infinity());
+  std::fill(upper.begin(), upper.end(), 0.0);
+}
+
+bool BandProblem::constraints(std::span<double> out) {
+  for (std::size_t i = static_cast<std::size_t>(residual_blocks_); i < blocks_.size(); ++i) {
+    const Block& b = blocks_[i];
+    if (!evaluate(b, x_.data(), {}, out.data() + b.row, nullptr)) return false;
+  }
+  return true;
+}
+
+void BandProblem::constraint_jacobian_structure(std::span<int> rows, std::span<int> cols) const {
+  std::copy(con_rows_.begin(), con_rows_.end(), rows.begin());
+  std::copy(con_cols_.begin(), con_cols_.end(), cols.begin());
+}
+
+bool BandProblem::constraint_jacobian_values(std::span<double> values) {
+  for (std::size_t i = static_cast<std::size_t>(residual_blocks_); i < blocks_.size(); ++i) {
+    const Block& b = blocks_[i];
+    double* full = scratch_jac_.data();
+    if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
+    int pos = b.jac_offset;
+    const int columns = 4 * b.knots;
+    for (int r = 0; r < b.rows; ++r)
+      for (int k = 0; k < b.knots; ++k)
+        for (int c = 0; c < 4; ++c)
+          if (var_index(b.knot[k], c) >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
+  }
+  return true;
+}
+
+double BandProblem::cost() {
+  scratch_cost_.resize(static_cast<std::size_t>(num_residuals_));
+  if (!residuals(scratch_cost_)) return std::numeric_limits<double>::quiet_NaN();
+  double c = 0.0;
+  for (double r : scratch_cost_) c += r * r;
+  return c;
+}
+
+void BandProblem::commit() {
+  for (int b = 0; b < static_cast<int>(band_var_.size()); ++b) {
+    Band& knots = band(b);
+    for (int i = 0; i < static_cast<int>(knots.size()); ++i) {
+      Knot& k = knots[static_cast<std::size_t>(i)];
+      double* fields[4] = {&k.x, &k.y, &k.theta, &k.dt};
+      for (int c = 0; c < 4; ++c) {
+        const int v = band_var_[static_cast<std::size_t>(b)][static_cast<std::size_t>(4 * i + c)];
+        if (v >= 0) *fields[c] = x_[static_cast<std::size_t>(v)];
+      }
+    }
+  }
+}
+
+}  // namespace hanav::framework::optim

@@ -1,0 +1,122 @@
+// The band problem (ARCHITECTURE.md §7, layer 2): owns the variables of all bands, fixes the start
+// and goal poses, binds every enabled term to the knots it reads, applies weights (the residual is
+// multiplied by sqrt(weight) so the cost is weight * r^2, as TEB's information matrices do;
+// mission_spec.md §1.2), and exposes the narrow ProblemView to solvers.
+//
+// Variables, band by band and knot by knot: knot 0 contributes dt_0; interior knots x, y, theta,
+// dt; the last knot nothing. One VariableGroup per knot with variables. Terms with role
+// `constraint` become inequality constraints r(x) <= 0 instead of residuals.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "framework/optim/band.hpp"
+#include "hanav/solver.hpp"
+#include "hanav/term.hpp"
+
+namespace hanav::framework::optim {
+
+struct BoundTerm {
+  const Term* term = nullptr;
+  double weight = 1.0;          // applied squared-root to residuals
+  bool constraint = false;      // role: constraint
+  std::string name;             // for messages
+};
+
+struct HumanBand {
+  Band* knots = nullptr;
+  int human_id = 0;
+  double radius = 0.3;
+};
+
+class BandProblem final : public ProblemView {
+ public:
+  // Binds `terms` to `robot` (and `humans`). Bands are read now and written by `commit()`.
+  void build(Band& robot, std::span<HumanBand> humans, std::span<const BoundTerm> terms);
+  // Writes the current variable values back into the bands.
+  void commit();
+  [[nodiscard]] int num_bound_windows() const { return static_cast<int>(blocks_.size()); }
+
+  // ProblemView
+  [[nodiscard]] int num_variables() const override { return static_cast<int>(x_.size()); }
+  [[nodiscard]] int num_residuals() const override { return num_residuals_; }
+  [[nodiscard]] std::uint64_t structure_version() const override { return version_; }
+  [[nodiscard]] std::span<const double> values() const override { return x_; }
+  void set_values(std::span<const double> values) override;
+  void apply_update(std::span<const double> delta) override;
+  void save() override { saved_ = x_; }
+  void restore() override { x_ = saved_; }
+  bool residuals(std::span<double> out) override;
+  [[nodiscard]] int jacobian_nonzeros() const override { return static_cast<int>(jac_rows_.size()); }
+  void jacobian_structure(std::span<int> rows, std::span<int> cols) const override;
+  bool jacobian_values(std::span<double> values) override;
+  [[nodiscard]] std::span<const VariableGroup> groups() const override { return groups_; }
+  [[nodiscard]] int num_blocks() const override;
+  [[nodiscard]] ResidualBlock block(int index) const override;
+  bool evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
+                      double* jacobian) override;
+  [[nodiscard]] int num_constraints() const override { return num_constraints_; }
+  void constraint_bounds(std::span<double> lower, std::span<double> upper) const override;
+  bool constraints(std::span<double> out) override;
+  [[nodiscard]] int constraint_jacobian_nonzeros() const override { return static_cast<int>(con_rows_.size()); }
+  void constraint_jacobian_structure(std::span<int> rows, std::span<int> cols) const override;
+  bool constraint_jacobian_values(std::span<double> values) override;
+
+  // Sum of squared weighted residuals at the current values (NaN on failure).
+  double cost();
+
+ private:
+  static constexpr int kMaxWindowKnots = 8;  // window 4 x 2 bands
+  struct KnotRef {
+    int band = 0;   // 0 robot, 1 + h human h
+    int index = 0;
+  };
+  struct Block {
+    int term = 0;
+    bool constraint = false;
+    int row = 0;                 // first residual (or constraint) row
+    int rows = 0;
+    int knots = 0;               // robot knots first, then human knots
+    KnotRef knot[kMaxWindowKnots];
+    int robot_knots = 0;
+    int first_index = 0;
+    int band_size = 0;
+    double time_at_first = 0.0;
+    int human = -1;
+    std::vector<int> groups;     // group ids of the knots with variables, in knot order
+    int jac_offset = 0;          // first entry of this block in the triplet arrays
+  };
+
+  Band& band(int b) { return b == 0 ? *robot_ : *humans_[static_cast<std::size_t>(b - 1)].knots; }
+  [[nodiscard]] int var_index(const KnotRef& k, int component) const;
+  [[nodiscard]] int group_of(const KnotRef& k) const;
+  void add_windows(int term_index, const TermSignature& sig, bool constraint);
+  void add_block(int term_index, const TermSignature& sig, bool constraint, int band_index, int start,
+                 int human_band, int human_start);
+  // Evaluates block `b` with knots taken from `x` (flat) or `group_values`; fills `residuals` and the
+  // full per-knot Jacobian `full` (rows x 4*knots) when non-null. Weighted.
+  bool evaluate(const Block& b, const double* x, std::span<const double* const> group_values, double* residuals,
+                double* full);
+
+  Band* robot_ = nullptr;
+  std::vector<HumanBand> humans_;
+  std::vector<BoundTerm> terms_;
+  std::vector<TermSignature> signatures_;
+  std::vector<std::vector<int>> band_var_;    // per band: 4 entries per knot (var index or -1)
+  std::vector<std::vector<int>> band_group_;  // per band: group id per knot or -1
+  std::vector<VariableGroup> groups_;
+  std::vector<Block> blocks_;                 // residual blocks first, then constraint blocks
+  int residual_blocks_ = 0;
+  std::vector<double> x_, saved_;
+  std::vector<int> jac_rows_, jac_cols_, con_rows_, con_cols_;
+  int num_residuals_ = 0;
+  int num_constraints_ = 0;
+  std::uint64_t version_ = 0;
+  // Scratch for evaluation (sized at build; no allocation while solving).
+  std::vector<double> scratch_jac_, scratch_res_, scratch_plus_, scratch_minus_, scratch_cost_;
+};
+
+}  // namespace hanav::framework::optim

@@ -1,0 +1,175 @@
+#include "lm_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace hanav::plugins::lm {
+
+ParamSchema LmSolver::schema() {
+  return {ParamSpec::real("initial_damping", 1e-5).range(1e-12, 1e6).doc("tau: initial mu = tau * max diag(J^T J)"),
+          ParamSpec::integer("max_retries", 10).range(1, 100).doc("damping increases tried per iteration"),
+          ParamSpec::real("gradient_tolerance", 1e-10).range(0.0, 1.0).doc("stop when max |J^T r| is below"),
+          ParamSpec::real("step_tolerance", 1e-12).range(0.0, 1.0).doc("stop when the step is this small, relative")};
+}
+
+Status LmSolver::configure(const Params& params, PluginHost& /*host*/) {
+  tau_ = params.real("initial_damping");
+  max_retries_ = static_cast<int>(params.integer("max_retries"));
+  gradient_tolerance_ = params.real("gradient_tolerance");
+  step_tolerance_ = params.real("step_tolerance");
+  return Status::ok();
+}
+
+void LmSolver::prepare_structure(const ProblemView& problem) {
+  version_ = problem.structure_version();
+  n_ = problem.num_variables();
+  m_ = problem.num_residuals();
+  const int nnz = problem.jacobian_nonzeros();
+  rows_.resize(static_cast<std::size_t>(nnz));
+  cols_.resize(static_cast<std::size_t>(nnz));
+  problem.jacobian_structure(rows_, cols_);
+  // Entries grouped by row (stable, so solvers see the problem's own order within a row).
+  order_.resize(static_cast<std::size_t>(nnz));
+  std::iota(order_.begin(), order_.end(), 0);
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return rows_[a] < rows_[b]; });
+  row_begin_.assign(static_cast<std::size_t>(m_) + 1, 0);
+  for (int e : order_) ++row_begin_[static_cast<std::size_t>(rows_[e]) + 1];
+  for (int r = 0; r < m_; ++r) row_begin_[r + 1] += row_begin_[r];
+  bandwidth_ = 0;
+  for (int r = 0; r < m_; ++r) {
+    int lo = n_, hi = -1;
+    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+      lo = std::min(lo, cols_[order_[p]]);
+      hi = std::max(hi, cols_[order_[p]]);
+    }
+    if (hi >= lo) bandwidth_ = std::max(bandwidth_, hi - lo);
+  }
+  normal_.resize(n_, bandwidth_);
+  damped_.resize(n_, bandwidth_);
+  jac_.resize(static_cast<std::size_t>(nnz));
+  residuals_.resize(static_cast<std::size_t>(m_));
+  trial_residuals_.resize(static_cast<std::size_t>(m_));
+  gradient_.resize(static_cast<std::size_t>(n_));
+  step_.resize(static_cast<std::size_t>(n_));
+  diagonal_.resize(static_cast<std::size_t>(n_));
+}
+
+double LmSolver::cost_of(std::span<const double> r) const {
+  double c = 0.0;
+  for (double v : r) c += v * v;
+  return c;
+}
+
+bool LmSolver::linearize(ProblemView& problem) {
+  if (!problem.residuals(residuals_) || !problem.jacobian_values(jac_)) return false;
+  normal_.zero();
+  std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  for (int r = 0; r < m_; ++r) {
+    const double rv = residuals_[static_cast<std::size_t>(r)];
+    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+      const int ea = order_[p];
+      const int ca = cols_[ea];
+      const double ja = jac_[ea];
+      gradient_[static_cast<std::size_t>(ca)] += ja * rv;
+      for (int q = row_begin_[r]; q < row_begin_[r + 1]; ++q) {
+        const int eb = order_[q];
+        const int cb = cols_[eb];
+        if (cb <= ca) normal_.at(ca, cb) += ja * jac_[eb];
+      }
+    }
+  }
+  for (double g : gradient_) if (!std::isfinite(g)) return false;
+  return true;
+}
+
+SolveResult LmSolver::solve(ProblemView& problem, const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveResult result;
+  const auto finish = [&](SolveStatus status) {
+    result.status = status;
+    result.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  };
+  if (problem.num_variables() <= 0 || problem.num_residuals() <= 0) return finish(SolveStatus::kInvalidProblem);
+  if (problem.structure_version() != version_ || problem.num_variables() != n_ || problem.num_residuals() != m_) {
+    prepare_structure(problem);
+  }
+  if (!linearize(problem)) return finish(SolveStatus::kNumericalFailure);
+  double cost = cost_of(residuals_);
+  result.initial_cost = cost;
+  result.final_cost = cost;
+  double max_diag = 0.0;
+  for (int i = 0; i < n_; ++i) max_diag = std::max(max_diag, normal_.at(i, i));
+  double mu = tau_ * std::max(max_diag, 1e-12);
+  double nu = 2.0;
+  SolveStatus status = SolveStatus::kMaxIterations;
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    if (std::chrono::steady_clock::now() >= options.deadline) {
+      status = SolveStatus::kDeadline;
+      break;
+    }
+    double gmax = 0.0;
+    for (double g : gradient_) gmax = std::max(gmax, std::abs(g));
+    if (gmax <= gradient_tolerance_) {
+      status = SolveStatus::kConverged;
+      break;
+    }
+    bool accepted = false;
+    bool converged = false;
+    for (int attempt = 0; attempt < max_retries_ && !accepted; ++attempt) {
+      // (J^T J + mu I) h = -J^T r
+      damped_ = normal_;
+      for (int i = 0; i < n_; ++i) damped_.at(i, i) += mu;
+      for (int i = 0; i < n_; ++i) step_[static_cast<std::size_t>(i)] = -gradient_[static_cast<std::size_t>(i)];
+      if (!damped_.factorize()) {
+        mu *= nu;
+        nu *= 2.0;
+        continue;
+      }
+      damped_.solve(step_);
+      double step_norm = 0.0, x_norm = 0.0, predicted = 0.0;
+      const auto x = problem.values();
+      for (int i = 0; i < n_; ++i) {
+        const double h = step_[static_cast<std::size_t>(i)];
+        step_norm += h * h;
+        x_norm += x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
+        predicted += h * (mu * h - gradient_[static_cast<std::size_t>(i)]);
+      }
+      if (std::sqrt(step_norm) <= step_tolerance_ * (std::sqrt(x_norm) + step_tolerance_)) {
+        converged = true;
+        break;
+      }
+      problem.save();
+      problem.apply_update(step_);
+      const bool ok = problem.residuals(trial_residuals_);
+      const double trial = ok ? cost_of(trial_residuals_) : std::numeric_limits<double>::infinity();
+      const double rho = predicted > 0.0 ? (cost - trial) / predicted : -1.0;
+      if (ok && std::isfinite(trial) && rho > 0.0) {
+        accepted = true;
+        const double decrease = cost - trial;
+        cost = trial;
+        mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        nu = 2.0;
+        if (!linearize(problem)) return finish(SolveStatus::kNumericalFailure);
+        if (decrease <= options.function_tolerance * std::max(cost, 1e-300)) converged = true;
+      } else {
+        problem.restore();
+        mu *= nu;
+        nu *= 2.0;
+      }
+    }
+    result.iterations = iteration + 1;
+    if (converged || !accepted) {
+      status = SolveStatus::kConverged;
+      break;
+    }
+  }
+  result.final_cost = cost;
+  if (!std::isfinite(cost)) return finish(SolveStatus::kNumericalFailure);
+  return finish(status);
+}
+
+}  // namespace hanav::plugins::lm
