@@ -35,6 +35,7 @@ int run_plan(const GlobalOptions& options, const PlanOptions& plan);
 struct BenchCommandOptions {
   std::vector<std::string> solvers;  // empty: every registered solver
   int repetitions = 20;
+  std::string problem_filter;        // substring of problem names; empty: all
   bool json = false;
 };
 int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench);

@@ -20,10 +20,13 @@ struct TermChoice {
   bool adaptive;
 };
 
-// CoHAN PR2 weights (mission_spec.md §1.8); per-component weights are the terms' own defaults.
+// The terms carry TEB's component weights as parameters (weight_max_vel_x 2, weight_kinematics_nh
+// 1000, weight_obstacle 50, ...; mission_spec.md §1.8), so the pipeline weight is 1 for each; the
+// obstacle term's weight adapts per outer iteration as TEB's does.
 constexpr TermChoice kTerms[] = {
-    {"velocity", 1.0, false},      {"acceleration", 1.0, false},  {"kinematics_diff_drive", 1.0, false},
-    {"time_optimal", 1.0, false},  {"obstacle", 50.0, true},      {"dynamic_obstacle", 50.0, false},
+    {"velocity", 1.0, false},      {"acceleration", 1.0, false},  {"acceleration_start", 1.0, false},
+    {"kinematics_diff_drive", 1.0, false},
+    {"time_optimal", 1.0, false},  {"obstacle", 1.0, true},       {"dynamic_obstacle", 1.0, false},
 };
 
 double percentile(std::vector<double> v, double q) {
@@ -110,6 +113,7 @@ std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::ve
     status = make_bench_planner(registry, solver, options, planner, hosts);
     if (!status) return records;
     for (const BenchProblem& problem : problems) {
+      if (!options.problem_filter.empty() && problem.name.find(options.problem_filter) == std::string::npos) continue;
       BenchRecord record;
       record.problem = problem.name;
       record.solver = solver;

@@ -29,6 +29,7 @@ struct BenchOptions {
   int repetitions = 20;
   int outer_iterations = 4;
   int inner_iterations = 5;
+  std::string problem_filter;  // substring of problem names; empty: all
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,

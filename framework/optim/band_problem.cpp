@@ -153,6 +153,7 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
   for (int k = 0; k < b.knots; ++k) {
     const int g = group_of(b.knot[k]);
     if (g >= 0) b.groups.push_back(g);
+    for (int c = 0; c < 4; ++c) b.var[4 * k + c] = var_index(b.knot[k], c);
   }
   if (b.groups.empty()) return;  // nothing to optimise in this window
   blocks_.push_back(std::move(b));
@@ -166,9 +167,10 @@ bool BandProblem::evaluate(const Block& b, const double* x, std::span<const doub
     const KnotRef& ref = b.knot[k];
     const Knot& stored = band(ref.band)[static_cast<std::size_t>(ref.index)];
     double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
-    const bool has_group = group_of(ref) >= 0;
+    const int* vars = b.var + 4 * k;
+    const bool has_group = vars[3] >= 0;  // every knot with variables has a free dt
     for (int c = 0; c < 4; ++c) {
-      const int var = var_index(ref, c);
+      const int var = vars[c];
       if (var < 0) continue;
       if (!group_values.empty()) {
         v[c] = group_values[static_cast<std::size_t>(group_position)][ref.index == 0 ? 0 : c];
@@ -257,7 +259,7 @@ bool BandProblem::jacobian_values(std::span<double> values) {
     for (int r = 0; r < b.rows; ++r)
       for (int k = 0; k < b.knots; ++k)
         for (int c = 0; c < 4; ++c)
-          if (var_index(b.knot[k], c) >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
+          if (b.var[4 * k + c] >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
   }
   return true;
 }
@@ -282,7 +284,7 @@ bool BandProblem::evaluate_block(int index, std::span<const double* const> group
     int col = 0;
     for (int k = 0; k < b.knots; ++k)
       for (int c = 0; c < 4; ++c)
-        if (var_index(b.knot[k], c) >= 0) jacobian[r * total + col++] = full[r * columns + 4 * k + c];
+        if (b.var[4 * k + c] >= 0) jacobian[r * total + col++] = full[r * columns + 4 * k + c];
   }
   return true;
 }
@@ -316,7 +318,7 @@ bool BandProblem::constraint_jacobian_values(std::span<double> values) {
     for (int r = 0; r < b.rows; ++r)
       for (int k = 0; k < b.knots; ++k)
         for (int c = 0; c < 4; ++c)
-          if (var_index(b.knot[k], c) >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
+          if (b.var[4 * k + c] >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
   }
   return true;
 }

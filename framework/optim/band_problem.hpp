@@ -81,6 +81,7 @@ class BandProblem final : public ProblemView {
     int rows = 0;
     int knots = 0;               // robot knots first, then human knots
     KnotRef knot[kMaxWindowKnots];
+    int var[4 * kMaxWindowKnots];  // variable index of (knot, component), -1 when fixed
     int robot_knots = 0;
     int first_index = 0;
     int band_size = 0;

@@ -34,7 +34,9 @@ void LmSolver::prepare_structure(const ProblemView& problem) {
   // Entries grouped by row (stable, so solvers see the problem's own order within a row).
   order_.resize(static_cast<std::size_t>(nnz));
   std::iota(order_.begin(), order_.end(), 0);
-  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return rows_[a] < rows_[b]; });
+  if (!std::is_sorted(rows_.begin(), rows_.end())) {
+    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return rows_[a] < rows_[b]; });
+  }
   row_begin_.assign(static_cast<std::size_t>(m_) + 1, 0);
   for (int e : order_) ++row_begin_[static_cast<std::size_t>(rows_[e]) + 1];
   for (int r = 0; r < m_; ++r) row_begin_[r + 1] += row_begin_[r];
@@ -63,8 +65,9 @@ double LmSolver::cost_of(std::span<const double> r) const {
   return c;
 }
 
-bool LmSolver::linearize(ProblemView& problem) {
-  if (!problem.residuals(residuals_) || !problem.jacobian_values(jac_)) return false;
+bool LmSolver::linearize(ProblemView& problem, bool residuals_known) {
+  if (!residuals_known && !problem.residuals(residuals_)) return false;
+  if (!problem.jacobian_values(jac_)) return false;
   normal_.zero();
   std::fill(gradient_.begin(), gradient_.end(), 0.0);
   for (int r = 0; r < m_; ++r) {
@@ -73,6 +76,7 @@ bool LmSolver::linearize(ProblemView& problem) {
       const int ea = order_[p];
       const int ca = cols_[ea];
       const double ja = jac_[ea];
+      if (ja == 0.0) continue;  // inactive penalties have zero rows: most of a band's Jacobian
       gradient_[static_cast<std::size_t>(ca)] += ja * rv;
       for (int q = row_begin_[r]; q < row_begin_[r + 1]; ++q) {
         const int eb = order_[q];
@@ -153,7 +157,8 @@ SolveResult LmSolver::solve(ProblemView& problem, const SolveOptions& options) {
         cost = trial;
         mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         nu = 2.0;
-        if (!linearize(problem)) return finish(SolveStatus::kNumericalFailure);
+        residuals_.swap(trial_residuals_);  // the trial point is the new current point
+        if (!linearize(problem, true)) return finish(SolveStatus::kNumericalFailure);
         if (decrease <= options.function_tolerance * std::max(cost, 1e-300)) converged = true;
       } else {
         problem.restore();

@@ -26,7 +26,9 @@ class LmSolver final : public Solver {
 
  private:
   void prepare_structure(const ProblemView& problem);
-  bool linearize(ProblemView& problem);  // residuals, J values, A = J^T J, g = J^T r
+  // J values, A = J^T J, g = J^T r; the residuals at the current values are evaluated unless
+  // `residuals_known` (they are in residuals_ already).
+  bool linearize(ProblemView& problem, bool residuals_known = false);
   double cost_of(std::span<const double> r) const;
 
   double tau_ = 1e-5;            // initial damping relative to max diag(J^T J)

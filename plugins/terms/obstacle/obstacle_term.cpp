@@ -1,0 +1,205 @@
+#include "obstacle_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hanav/costmap.hpp"
+#include "hanav/sdk/penalties.hpp"
+
+namespace hanav::plugins {
+
+ParamSchema ObstacleTerm::schema() {
+  ParamSchema schema;
+  schema.add(
+      ParamSpec::real("min_obstacle_dist", 0.3)
+          .unit("m")
+          .at_least(0.0)
+          .doc("clearance between the footprint and an obstacle below which the penalty starts (CoHAN 0.3; TEB 0.5)"));
+  schema.add(ParamSpec::real("inflation_dist", 0.6)
+                 .unit("m")
+                 .at_least(0.0)
+                 .doc("clearance below which the weak inflation penalty starts; off unless > min_obstacle_dist"));
+  schema.add(ParamSpec::real("weight_obstacle", 50.0)
+                 .at_least(0.0)
+                 .doc("relative weight of the clearance residuals (TEB weight_obstacle)"));
+  schema.add(ParamSpec::real("weight_inflation", 0.1)
+                 .at_least(0.0)
+                 .doc("relative weight of the inflation residuals (TEB weight_inflation)"));
+  schema.add(ParamSpec::real("obstacle_cost_exponent", 1.0)
+                 .range(0.01, 100.0)
+                 .doc("e0 = m (e0 / m)^exponent with m = min_obstacle_dist; 1 keeps TEB's linear penalty"));
+  schema.add(ParamSpec::real("obstacles_behind_robot_dist", 1.5)
+                 .unit("m")
+                 .at_least(0.0)
+                 .doc("lethal cells behind the robot farther than this are ignored (TEB "
+                      "costmap_obstacles_behind_robot_dist; CoHAN 0.5)"));
+  schema.add(ParamSpec::real("association_force_inclusion_factor", 1.5)
+                 .at_least(0.0)
+                 .doc("obstacles closer than factor * min_obstacle_dist are always attached to a knot (TEB "
+                      "obstacle_association_force_inclusion_factor)"));
+  schema.add(ParamSpec::real("association_cutoff_factor", 5.0)
+                 .at_least(0.0)
+                 .doc("obstacles farther than factor * min_obstacle_dist are ignored (TEB "
+                      "obstacle_association_cutoff_factor)"));
+  schema.add(ParamSpec::integer("max_obstacles_per_knot", 4)
+                 .range(1.0, 8.0)
+                 .doc("nearest attached obstacles evaluated per knot; at most 4 with inflation (two residuals each)"));
+  return schema;
+}
+
+Status ObstacleTerm::configure(const Params& params, PluginHost& host) {
+  min_obstacle_dist_ = params.real("min_obstacle_dist");
+  inflation_dist_ = params.real("inflation_dist");
+  sqrt_weight_obstacle_ = std::sqrt(params.real("weight_obstacle"));
+  sqrt_weight_inflation_ = std::sqrt(params.real("weight_inflation"));
+  cost_exponent_ = params.real("obstacle_cost_exponent");
+  behind_robot_dist_ = params.real("obstacles_behind_robot_dist");
+  force_inclusion_factor_ = params.real("association_force_inclusion_factor");
+  cutoff_factor_ = params.real("association_cutoff_factor");
+  max_per_knot_ = static_cast<int>(params.integer("max_obstacles_per_knot"));
+  robot_radius_ = host.robot().footprint_radius;
+  inflated_ = inflation_dist_ > min_obstacle_dist_;
+  const std::string name(host.instance_name());
+  if (!std::isfinite(robot_radius_) || robot_radius_ < 0.0) {
+    return Status::invalid(name + ": the robot's footprint_radius must be a finite number >= 0");
+  }
+  if (max_per_knot_ < 1 || max_per_knot_ * (inflated_ ? 2 : 1) > terms::kMaxTermResiduals) {
+    return Status::invalid(name +
+                           ": max_obstacles_per_knot must be 1..4 when inflation_dist > min_obstacle_dist "
+                           "(two residuals per obstacle, a term has at most 8), 1..8 otherwise");
+  }
+  return Status::ok();
+}
+
+TermSignature ObstacleTerm::signature() const {
+  return {.bands = TermBands::kRobot,
+          .window = 1,
+          .residuals = max_per_knot_ * (inflated_ ? 2 : 1),
+          .placement = TermPlacement::kInterior,
+          .analytic_jacobian = true};
+}
+
+std::span<const Point2D> ObstacleTerm::associated(int knot) const {
+  if (knot < 0 || knot >= static_cast<int>(knots_.size())) return {};
+  const KnotObstacles& k = knots_[static_cast<std::size_t>(knot)];
+  return std::span<const Point2D>(k.centres.data(), static_cast<std::size_t>(k.count));
+}
+
+Status ObstacleTerm::prepare(const TermCycle& cycle) {
+  epsilon_ = cycle.penalty_epsilon;
+  const std::span<const Knot> band = cycle.robot_band;
+  knots_.assign(band.size(), KnotObstacles{});
+  points_.clear();
+  if (cycle.costmap == nullptr || band.size() < 3) return Status::ok();
+  const Costmap& map = *cycle.costmap;
+  if (!(map.resolution() > 0.0) || map.size_x() == 0 || map.size_y() == 0) return Status::ok();
+
+  // 1. Lethal cells near the interior knots, without those far behind the robot.
+  const double reach = robot_radius_ + min_obstacle_dist_ * std::max(force_inclusion_factor_, cutoff_factor_);
+  WorldBounds box;
+  for (std::size_t i = 1; i + 1 < band.size(); ++i) {
+    box.include(band[i].x - reach, band[i].y - reach);
+    box.include(band[i].x + reach, band[i].y + reach);
+  }
+  const CellBounds cells = map.to_cells(box);
+  const Knot& robot = band.front();
+  const double heading_x = std::cos(robot.theta);
+  const double heading_y = std::sin(robot.theta);
+  for (int my = cells.min_y; my < cells.max_y; ++my) {
+    for (int mx = cells.min_x; mx < cells.max_x; ++mx) {
+      if (map.at(static_cast<unsigned>(mx), static_cast<unsigned>(my)) != cost::kLethal) continue;
+      const Point2D c = map.map_to_world(mx, my);
+      const double dx = c.x - robot.x;
+      const double dy = c.y - robot.y;
+      if (dx * heading_x + dy * heading_y < 0.0 && std::hypot(dx, dy) > behind_robot_dist_) continue;
+      points_.push_back(c);
+    }
+  }
+
+  // 2. Association per interior knot.
+  for (std::size_t i = 1; i + 1 < band.size(); ++i) associate(band[i], knots_[i]);
+  return Status::ok();
+}
+
+void ObstacleTerm::associate(const Knot& knot, KnotObstacles& out) {
+  const double force_distance = min_obstacle_dist_ * force_inclusion_factor_;
+  const double cutoff_distance = min_obstacle_dist_ * cutoff_factor_;
+  const double hx = std::cos(knot.theta);
+  const double hy = std::sin(knot.theta);
+  candidates_.clear();
+  Candidate left{std::numeric_limits<double>::max(), -1};
+  Candidate right{std::numeric_limits<double>::max(), -1};
+  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
+    const Point2D& c = points_[static_cast<std::size_t>(j)];
+    const double dx = c.x - knot.x;
+    const double dy = c.y - knot.y;
+    const double d = std::hypot(dx, dy) - robot_radius_;
+    if (d < force_distance) {
+      candidates_.push_back({d, j});
+      continue;
+    }
+    if (d > cutoff_distance) continue;
+    Candidate& side = hx * dy - hy * dx > 0.0 ? left : right;
+    if (d < side.distance) side = {d, j};
+  }
+  if (left.point >= 0) candidates_.push_back(left);
+  if (right.point >= 0) candidates_.push_back(right);
+  const auto nearer = [](const Candidate& a, const Candidate& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.point < b.point);
+  };
+  const std::size_t keep = std::min(candidates_.size(), static_cast<std::size_t>(max_per_knot_));
+  std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(keep), candidates_.end(),
+                    nearer);
+  out.count = static_cast<int>(keep);
+  for (std::size_t k = 0; k < keep; ++k) out.centres[k] = points_[static_cast<std::size_t>(candidates_[k].point)];
+}
+
+bool ObstacleTerm::evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const {
+  std::fill(residuals.begin(), residuals.end(), 0.0);
+  if (jacobian != nullptr) std::fill_n(jacobian, residuals.size() * kKnotSize, 0.0);
+  const Knot& p = input.robot[0];
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  if (input.first_index < 0 || input.first_index >= static_cast<int>(knots_.size())) return true;
+  const KnotObstacles& attached = knots_[static_cast<std::size_t>(input.first_index)];
+  const bool shaped = cost_exponent_ != 1.0 && min_obstacle_dist_ > 0.0;
+  for (int k = 0; k < attached.count; ++k) {
+    const Point2D& c = attached.centres[static_cast<std::size_t>(k)];
+    const double dx = p.x - c.x;
+    const double dy = p.y - c.y;
+    const double centre_distance = std::hypot(dx, dy);
+    const double d = centre_distance - robot_radius_;
+    // d d / d (x, y): the unit vector from the obstacle to the knot (0 on top of it).
+    const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
+    const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
+
+    double e0 = sdk::penalty_bound_from_below(d, min_obstacle_dist_, epsilon_);
+    double de0 = terms::penalty_bound_from_below_derivative(d, min_obstacle_dist_, epsilon_);
+    if (shaped && e0 > 0.0) {
+      const double ratio = e0 / min_obstacle_dist_;
+      de0 *= cost_exponent_ * std::pow(ratio, cost_exponent_ - 1.0);
+      e0 = min_obstacle_dist_ * std::pow(ratio, cost_exponent_);
+    }
+    residuals[static_cast<std::size_t>(k)] = sqrt_weight_obstacle_ * e0;
+    if (jacobian != nullptr) {
+      jacobian[k * kKnotSize + 0] = sqrt_weight_obstacle_ * de0 * ux;
+      jacobian[k * kKnotSize + 1] = sqrt_weight_obstacle_ * de0 * uy;
+    }
+    if (inflated_) {
+      const int row = max_per_knot_ + k;
+      residuals[static_cast<std::size_t>(row)] =
+          sqrt_weight_inflation_ * sdk::penalty_bound_from_below(d, inflation_dist_, 0.0);
+      if (jacobian != nullptr) {
+        const double de1 = sqrt_weight_inflation_ * terms::penalty_bound_from_below_derivative(d, inflation_dist_, 0.0);
+        jacobian[row * kKnotSize + 0] = de1 * ux;
+        jacobian[row * kKnotSize + 1] = de1 * uy;
+      }
+    }
+  }
+  for (const double r : residuals)
+    if (!std::isfinite(r)) return false;
+  return true;
+}
+
+}  // namespace hanav::plugins

@@ -1,0 +1,5 @@
+# Google Benchmark targets (not run by ctest: benchmarks measure, tests assert).
+find_package(benchmark REQUIRED)
+add_executable(hanav_benchmarks band_benchmark.cpp)
+target_link_libraries(hanav_benchmarks PRIVATE hanav_framework benchmark::benchmark)
+target_compile_definitions(hanav_benchmarks PRIVATE HANAV_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}")
