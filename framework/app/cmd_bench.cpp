@@ -24,6 +24,7 @@ int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench) {
   bench::BenchOptions bench_options;
   bench_options.repetitions = bench.repetitions;
   bench_options.problem_filter = bench.problem_filter;
+  bench_options.mode = bench.mode;
   Status status;
   const auto records = bench::run_bench(registry, solvers, bench_options, status);
   if (!status) {

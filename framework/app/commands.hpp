@@ -36,6 +36,7 @@ struct BenchCommandOptions {
   std::vector<std::string> solvers;  // empty: every registered solver
   int repetitions = 20;
   std::string problem_filter;        // substring of problem names; empty: all
+  std::string mode = "cycle";        // cycle | converged
   bool json = false;
 };
 int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench);

@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--solver", bench.solvers, "solver plugin to bench (repeatable; default: every solver)");
   bench_cmd->add_option("--repetitions", bench.repetitions, "cycles per problem and solver")->check(CLI::Range(1, 100000));
   bench_cmd->add_option("--problem", bench.problem_filter, "only problems whose name contains this (e.g. l_turn/100)");
+  bench_cmd->add_option("--mode", bench.mode, "cycle: one planning cycle (4 outer x 5 inner); converged: solve to convergence")
+      ->check(CLI::IsMember({"cycle", "converged"}));
   bench_cmd->add_flag("--json", bench.json, "records as one JSON document on standard output");
 
   // Later issues: the commands exist now and say honestly what they wait for.

@@ -106,6 +106,10 @@ double max_limit_violation(const optim::Band& band, const RobotLimits& robot) {
 std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::vector<std::string>& solvers,
                                    const BenchOptions& options, Status& status) {
   std::vector<BenchRecord> records;
+  if (options.mode != "cycle" && options.mode != "converged") {
+    status = Status::invalid(fmt::format("bench: unknown mode '{}' (cycle or converged)", options.mode));
+    return records;
+  }
   const std::vector<BenchProblem> problems = make_bench_problems();
   for (const std::string& solver : solvers) {
     optim::BandPlanner planner;
@@ -122,8 +126,22 @@ std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::ve
       optim::PlanResult last;
       for (int k = 0; k < options.repetitions; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
-        last = plan_once(planner, problem);
-        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        if (options.mode == "converged") {
+          optim::PlanRequest request;
+          request.robot = problem.world.robot;
+          request.goal = problem.path.back();
+          request.global_path = &problem.path;
+          request.costmap = &problem.costmap;
+          request.world = &problem.world;
+          SolveOptions solve;
+          solve.max_iterations = options.converged_max_iterations;
+          solve.function_tolerance = 1e-12;
+          last = planner.solve_fixed(request, solve);
+          times.push_back(last.plan_time_ms);
+        } else {
+          last = plan_once(planner, problem);
+          times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
       }
       record.median_ms = percentile(times, 0.5);
       record.p95_ms = percentile(times, 0.95);

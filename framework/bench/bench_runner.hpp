@@ -30,6 +30,11 @@ struct BenchOptions {
   int outer_iterations = 4;
   int inner_iterations = 5;
   std::string problem_filter;  // substring of problem names; empty: all
+  // "cycle": one planning cycle (outer x inner iterations, resizing) from a fresh band, the unit of
+  // the latency targets. "converged": the same bound problem (fresh band, resized once) solved to
+  // convergence by every solver, so times compare at equal final cost.
+  std::string mode = "cycle";
+  int converged_max_iterations = 200;
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,

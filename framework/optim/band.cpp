@@ -20,12 +20,12 @@ void init_band_from_path(const Path& path, const BandInitOptions& options, Band&
   band.push_back({start.x, start.y, start.theta, options.dt_ref});
   for (std::size_t i = 1; i + 1 < path.size(); ++i) {
     const Knot& last = band.back();
-    if (std::hypot(path[i].x - last.x, path[i].y - last.y) < options.skip_distance) continue;
+    if (planar_norm(path[i].x - last.x, path[i].y - last.y) < options.skip_distance) continue;
     const double yaw = std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
     band.push_back({path[i].x, path[i].y, yaw, options.dt_ref});
   }
   // Too close to the goal to keep the last intermediate pose apart from it: drop it.
-  if (band.size() > 1 && std::hypot(goal.x - band.back().x, goal.y - band.back().y) < 1e-9) band.pop_back();
+  if (band.size() > 1 && planar_norm(goal.x - band.back().x, goal.y - band.back().y) < 1e-9) band.pop_back();
   const Knot goal_knot{goal.x, goal.y, goal.theta, 0.0};
   while (static_cast<int>(band.size()) < options.min_samples - 1) {
     Knot mid = average(band.back(), goal_knot);
@@ -79,7 +79,7 @@ double band_duration(const Band& band) {
 
 double band_length(const Band& band) {
   double l = 0.0;
-  for (std::size_t i = 0; i + 1 < band.size(); ++i) l += std::hypot(band[i + 1].x - band[i].x, band[i + 1].y - band[i].y);
+  for (std::size_t i = 0; i + 1 < band.size(); ++i) l += planar_norm(band[i + 1].x - band[i].x, band[i + 1].y - band[i].y);
   return l;
 }
 

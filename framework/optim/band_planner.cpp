@@ -58,9 +58,9 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   const SolverCapabilities caps = solver_->capabilities();
   for (const PlannerTerm& t : terms_) {
     const TermSignature s = t.term->signature();
-    if (s.window < 1 || s.window > 4 || s.residuals < 1 || s.residuals > 16) {
-      return Status::invalid(fmt::format("term '{}': unsupported signature (window {} must be 1..4, residuals {} must be "
-                                         "1..16)", t.name, s.window, s.residuals));
+    if (s.window < 1 || s.window > kMaxTermWindow || s.residuals < 1 || s.residuals > kMaxTermResiduals) {
+      return Status::invalid(fmt::format("term '{}': unsupported signature (window {} must be 1..{}, residuals {} must be "
+                                         "1..{})", t.name, s.window, kMaxTermWindow, s.residuals, kMaxTermResiduals));
     }
     if (t.constraint && !caps.constraints) {
       return Status::invalid(fmt::format("term '{}' has role constraint, but solver '{}' cannot handle constraints (it "
@@ -87,7 +87,7 @@ void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
   std::size_t nearest = 0;
   double best = 1e300;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const double d = std::hypot(path[i].x - request.robot.pose.x, path[i].y - request.robot.pose.y);
+    const double d = planar_norm(path[i].x - request.robot.pose.x, path[i].y - request.robot.pose.y);
     if (d < best) {
       best = d;
       nearest = i;
@@ -98,17 +98,17 @@ void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
   double travelled = 0.0;
   for (std::size_t i = nearest; i < path.size(); ++i) {
     const Pose2D& prev = out.back();
-    travelled += std::hypot(path[i].x - prev.x, path[i].y - prev.y);
+    travelled += planar_norm(path[i].x - prev.x, path[i].y - prev.y);
     out.push_back(path[i]);
     if (travelled > settings_.max_global_plan_lookahead_dist) break;
   }
-  if (out.size() < 2 || (out.size() == 2 && std::hypot(out[1].x - out[0].x, out[1].y - out[0].y) < 1e-9)) {
+  if (out.size() < 2 || (out.size() == 2 && planar_norm(out[1].x - out[0].x, out[1].y - out[0].y) < 1e-9)) {
     out.resize(1);
     out.push_back(request.goal);
   }
   // The local goal keeps the goal's heading when it is the navigation goal, else faces along the path.
   Pose2D& last = out.back();
-  if (std::hypot(last.x - request.goal.x, last.y - request.goal.y) > 1e-6) {
+  if (planar_norm(last.x - request.goal.x, last.y - request.goal.y) > 1e-6) {
     const Pose2D& before = out[out.size() - 2];
     last.theta = std::atan2(last.y - before.y, last.x - before.x);
   } else {
@@ -119,7 +119,7 @@ void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
 bool BandPlanner::warm_start(const Pose2D& start, const Pose2D& goal) {
   if (!settings_.warm_start || band_.size() < 2) return false;
   const Knot& g = band_.back();
-  if (std::hypot(g.x - goal.x, g.y - goal.y) >= settings_.force_reinit_new_goal_dist ||
+  if (planar_norm(g.x - goal.x, g.y - goal.y) >= settings_.force_reinit_new_goal_dist ||
       std::abs(normalize_angle(g.theta - goal.theta)) >= settings_.force_reinit_new_goal_angular) {
     return false;
   }
@@ -128,9 +128,9 @@ bool BandPlanner::warm_start(const Pose2D& start, const Pose2D& goal) {
   const int n = static_cast<int>(band_.size());
   const int look = std::min(n - settings_.min_samples, 10);
   int nearest = 0;
-  double best = std::hypot(band_[0].x - start.x, band_[0].y - start.y);
+  double best = planar_norm(band_[0].x - start.x, band_[0].y - start.y);
   for (int i = 1; i <= look; ++i) {
-    const double d = std::hypot(band_[static_cast<std::size_t>(i)].x - start.x, band_[static_cast<std::size_t>(i)].y - start.y);
+    const double d = planar_norm(band_[static_cast<std::size_t>(i)].x - start.x, band_[static_cast<std::size_t>(i)].y - start.y);
     if (d > best) break;
     best = d;
     nearest = i;
@@ -161,7 +161,7 @@ Twist2D BandPlanner::command_from_band() const {
   } else {
     // Signed speed: forward when the displacement points along the heading.
     const double forward = c * dx + s * dy;
-    cmd.vx = std::hypot(dx, dy) / dt * (forward >= 0.0 ? 1.0 : -1.0);
+    cmd.vx = planar_norm(dx, dy) / dt * (forward >= 0.0 ? 1.0 : -1.0);
   }
   cmd.omega = normalize_angle(b.theta - a.theta) / dt;
   cmd.vx = std::clamp(cmd.vx, -robot_.max_vel_x_backwards, robot_.max_vel_x);
@@ -185,6 +185,46 @@ Status BandPlanner::check_feasible(const Costmap& costmap) const {
   return Status::ok();
 }
 
+Status BandPlanner::build_problem(const PlanRequest& request, double multiplier) {
+  TermCycle cycle;
+  cycle.world = request.world;
+  cycle.costmap = request.costmap;
+  cycle.human_predictions = request.predictions;
+  cycle.via_points = request.via_points;
+  cycle.robot = &robot_;
+  cycle.start_velocity = request.robot.velocity;
+  cycle.goal_velocity = request.goal_velocity;
+  cycle.robot_band = band_;
+  cycle.penalty_epsilon = settings_.penalty_epsilon;
+  bound_.clear();
+  for (PlannerTerm& t : terms_) {
+    Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
+    if (!s) return Status(s.code(), fmt::format("term '{}': {}", t.name, s.message()));
+    bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
+  }
+  std::span<HumanBand> no_humans;
+  problem_.build(band_, no_humans, bound_);
+  return Status::ok();
+}
+
+PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptions& options) {
+  PlanResult result;
+  band_.clear();
+  local_path(request, local_);
+  init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
+  auto_resize(band_, {settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples});
+  if (Status s = build_problem(request, 1.0); !s) return fail(std::move(result), std::move(s));
+  const auto t0 = std::chrono::steady_clock::now();
+  result.last_solve = solver_->solve(problem_, options);
+  result.plan_time_ms = ms_since(t0);
+  result.solver_iterations = result.last_solve.iterations;
+  problem_.commit();
+  result.final_cost = problem_.cost();
+  result.band = band_;
+  result.status = Status::ok();
+  return result;
+}
+
 PlanResult BandPlanner::plan(const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
@@ -201,7 +241,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   if (robot_.max_vel_x < 0.01 || robot_.max_vel_theta <= 0.0) {
     return fail(std::move(result), Status::invalid("band planner: the robot's velocity limits are zero (max_vel_x < 0.01)"));
   }
-  const double goal_distance = std::hypot(request.goal.x - request.robot.pose.x, request.goal.y - request.robot.pose.y);
+  const double goal_distance = planar_norm(request.goal.x - request.robot.pose.x, request.goal.y - request.robot.pose.y);
   const double goal_angle = std::abs(normalize_angle(request.goal.theta - request.robot.pose.theta));
   if (goal_distance <= settings_.xy_goal_tolerance && goal_angle <= settings_.yaw_goal_tolerance) {
     band_.clear();
@@ -212,7 +252,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   }
   local_path(request, local_);
   const Pose2D& local_goal = local_.back();
-  if (std::hypot(local_goal.x - local_.front().x, local_goal.y - local_.front().y) < 1e-6 &&
+  if (planar_norm(local_goal.x - local_.front().x, local_goal.y - local_.front().y) < 1e-6 &&
       std::abs(normalize_angle(local_goal.theta - local_.front().theta)) < 1e-6) {
     return fail(std::move(result), Status::invalid("band planner: the goal equals the start"));
   }
@@ -224,24 +264,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   double multiplier = 1.0;
   for (int outer = 0; outer < settings_.outer_iterations; ++outer) {
     auto_resize(band_, resize);
-    TermCycle cycle;
-    cycle.world = request.world;
-    cycle.costmap = request.costmap;
-    cycle.human_predictions = request.predictions;
-    cycle.via_points = request.via_points;
-    cycle.robot = &robot_;
-    cycle.start_velocity = request.robot.velocity;
-    cycle.goal_velocity = request.goal_velocity;
-    cycle.robot_band = band_;
-    cycle.penalty_epsilon = settings_.penalty_epsilon;
-    bound_.clear();
-    for (PlannerTerm& t : terms_) {
-      Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
-      if (!s) return fail(std::move(result), Status(s.code(), fmt::format("term '{}': {}", t.name, s.message())));
-      bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
-    }
-    std::span<HumanBand> no_humans;
-    problem_.build(band_, no_humans, bound_);
+    if (Status s = build_problem(request, multiplier); !s) return fail(std::move(result), std::move(s));
     SolveOptions options;
     options.max_iterations = settings_.inner_iterations;
     options.deadline = deadline;
@@ -253,7 +276,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
                                             fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))));
     }
     problem_.commit();
-    result.final_cost = solved.final_cost;
+    result.final_cost = problem_.cost();  // measured the same way for every solver
     multiplier *= settings_.weight_adapt_factor;
     if (solved.status == SolveStatus::kDeadline) break;
   }

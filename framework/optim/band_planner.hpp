@@ -86,10 +86,14 @@ class BandPlanner {
                    PluginPtr<Solver> solver, std::string solver_name);
   PlanResult plan(const PlanRequest& request);
   void reset() { band_.clear(); }
+  // For solver comparisons: a fresh band from the request's path, resized once, bound once, and
+  // solved once with `options` (no outer iterations, no feasibility check, no command).
+  PlanResult solve_fixed(const PlanRequest& request, const SolveOptions& options);
   [[nodiscard]] const BandPlannerSettings& settings() const { return settings_; }
 
  private:
   PlanResult fail(PlanResult result, Status status);
+  Status build_problem(const PlanRequest& request, double multiplier);  // prepare terms, bind
   void local_path(const PlanRequest& request, Path& out) const;
   bool warm_start(const Pose2D& start, const Pose2D& goal);
   Twist2D command_from_band() const;

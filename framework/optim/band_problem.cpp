@@ -26,7 +26,11 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   humans_.assign(humans.begin(), humans.end());
   terms_.assign(terms.begin(), terms.end());
   signatures_.clear();
-  for (const auto& t : terms_) signatures_.push_back(t.term->signature());
+  sqrt_weight_.clear();
+  for (const auto& t : terms_) {
+    signatures_.push_back(t.term->signature());
+    sqrt_weight_.push_back(std::sqrt(t.weight));
+  }
   x_.clear();
   groups_.clear();
   band_var_.assign(1 + humans_.size(), {});
@@ -209,16 +213,15 @@ bool BandProblem::evaluate(const Block& b, const double* x, std::span<const doub
       return false;
     }
   }
-  const double scale = b.constraint ? 1.0 : std::sqrt(t.weight);
-  for (double& v : r) {
+  for (double v : r)
     if (!std::isfinite(v)) return false;
-    v *= scale;
-  }
-  if (full != nullptr) {
-    const int n = b.rows * 4 * b.knots;
-    for (int i = 0; i < n; ++i) {
-      if (!std::isfinite(full[i])) return false;
-      full[i] *= scale;
+  // A NaN in the Jacobian shows in the solver's gradient; the residual check above is the contract.
+  const double scale = b.constraint ? 1.0 : sqrt_weight_[static_cast<std::size_t>(b.term)];
+  if (scale != 1.0) {
+    for (double& v : r) v *= scale;
+    if (full != nullptr) {
+      const int n = b.rows * 4 * b.knots;
+      for (int i = 0; i < n; ++i) full[i] *= scale;
     }
   }
   return true;

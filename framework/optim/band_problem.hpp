@@ -106,6 +106,7 @@ class BandProblem final : public ProblemView {
   std::vector<HumanBand> humans_;
   std::vector<BoundTerm> terms_;
   std::vector<TermSignature> signatures_;
+  std::vector<double> sqrt_weight_;
   std::vector<std::vector<int>> band_var_;    // per band: 4 entries per knot (var index or -1)
   std::vector<std::vector<int>> band_group_;  // per band: group id per knot or -1
   std::vector<VariableGroup> groups_;

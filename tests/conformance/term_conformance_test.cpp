@@ -302,15 +302,16 @@ class TermConformance : public ::testing::TestWithParam<Param> {
     const hanav::Status configured =
         term_->configure(hanav::testing::params_from_schema(registered->descriptor.schema), host_);
     ASSERT_TRUE(configured) << configured.message();
-    signature_ = term_->signature();
-    ASSERT_GE(signature_.window, 1);
-    ASSERT_LE(signature_.window, 4);
-    ASSERT_GE(signature_.residuals, 1);
-    ASSERT_LE(signature_.residuals, 8);
-    const auto [lo, hi] = first_index_range(signature_, kBandSize);
-    ASSERT_LE(lo, hi) << "no window of a " << kBandSize << "-knot band fits the signature";
     const hanav::Status prepared = term_->prepare(synthetic().cycle(limits_));
     ASSERT_TRUE(prepared) << prepared.message();
+    // The signature is read after prepare (term.hpp): it may depend on the cycle.
+    signature_ = term_->signature();
+    ASSERT_GE(signature_.window, 1);
+    ASSERT_LE(signature_.window, hanav::kMaxTermWindow);
+    ASSERT_GE(signature_.residuals, 1);
+    ASSERT_LE(signature_.residuals, hanav::kMaxTermResiduals);
+    const auto [lo, hi] = first_index_range(signature_, kBandSize);
+    ASSERT_LE(lo, hi) << "no window of a " << kBandSize << "-knot band fits the signature";
     rng_.seed(20240611);
   }
 

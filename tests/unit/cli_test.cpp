@@ -71,7 +71,22 @@ TEST(Cli, PluginPathAddsLibrariesAndRefusalsExitNonZero) {
 }
 
 TEST(Cli, ValidateAcceptsTheShippedPipelines) {
-  const Result r = run("validate " + kSource + "/configs/pipelines/adream_global.yaml");
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kSource + "/configs/pipelines")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const Result r = run("validate " + entry.path().string());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.out;
+  }
+  EXPECT_GE(files, 2);
+}
+
+TEST(Cli, ValidateRefusesAConstraintRoleForALeastSquaresSolver) {
+  const std::string file = kSource + "/configs/pipelines/teb_local.yaml";
+  Result r = run("validate " + file + " --set nodes.local_planner.terms.0.role=constraint");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("solver 'lm' cannot handle constraints"), std::string::npos) << r.out;
+  r = run("validate " + file + " --set nodes.local_planner.terms.0.role=constraint --set nodes.local_planner.solver.plugin=ipopt");
   EXPECT_EQ(r.exit_code, 0) << r.out;
 }
 
@@ -156,4 +171,19 @@ TEST(Cli, PlanFindsAPathOnTheAdreamMap) {
   std::getline(in, row);
   EXPECT_NE(header.find("global_path_length"), std::string::npos) << header;
   EXPECT_FALSE(row.empty());
+}
+
+TEST(Cli, BenchJsonHasOneRecordPerProblemAndSolver) {
+  const Result r = run_stdout("bench --solver lm --repetitions 2 --problem straight/50 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* key : {"\"problem\"", "\"solver\"", "\"poses\"", "\"humans\"", "\"median_ms\"", "\"p95_ms\"",
+                          "\"max_ms\"", "\"iterations\"", "\"final_cost\"", "\"max_violation\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  // straight/50/0, straight/50/2, straight/50/5 with lm, all planned.
+  std::size_t records = 0;
+  for (std::size_t at = r.out.find("\"solver\": \"lm\""); at != std::string::npos; at = r.out.find("\"solver\": \"lm\"", at + 1)) ++records;
+  EXPECT_EQ(records, 3u) << r.out;
+  EXPECT_EQ(r.out.find("\"status\": \"ok\""), r.out.find("\"status\""));
+  EXPECT_EQ(run("bench --solver no_such_solver").exit_code, 1);
 }

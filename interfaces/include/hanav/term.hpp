@@ -20,8 +20,10 @@
 //     }
 //   };
 //
-// Lifecycle: configure -> {prepare(cycle), evaluate*}* . `prepare` is cold (once per cycle, may
-// allocate: e.g. collect obstacle points near the band). `evaluate` is hot: no allocation, no throw,
+// Lifecycle: configure -> {prepare(cycle), signature(), evaluate*}* . `prepare` is cold: it runs
+// before every (re)build of the problem, i.e. at each outer iteration after the band was resized,
+// with `cycle.robot_band` the current band; it may allocate (e.g. collect obstacle points near the
+// band and associate them with knots by index). `signature()` is read after each prepare. `evaluate` is hot: no allocation, no throw,
 // no logging; it returns false on a numeric failure (NaN), and must return finite residuals for
 // degenerate knots (zero dt, coincident poses).
 #pragma once
@@ -56,10 +58,13 @@ enum class TermPlacement : std::uint8_t {
   kGoal,             // only the window ending at the last knot
 };
 
+inline constexpr int kMaxTermWindow = 4;      // knots per band a term may read
+inline constexpr int kMaxTermResiduals = 16;  // residuals per window
+
 struct TermSignature {
   TermBands bands = TermBands::kRobot;
-  int window = 1;      // consecutive knots read, 1..4
-  int residuals = 1;   // residuals per window, 1..8
+  int window = 1;      // consecutive knots read, 1..kMaxTermWindow
+  int residuals = 1;   // residuals per window, 1..kMaxTermResiduals; may change after prepare()
   TermPlacement placement = TermPlacement::kEveryWindow;
   bool analytic_jacobian = false;  // false: the framework differentiates numerically
 };

@@ -38,8 +38,12 @@ inline double normalize_angle(double angle) {
   return a - kPi;
 }
 
-inline double distance(const Point2D& a, const Point2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-inline double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// sqrt(dx^2 + dy^2) without std::hypot's overflow guards (several times faster; planar distances in
+// metres never come near overflow). Use it in hot paths.
+inline double planar_norm(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+
+inline double distance(const Point2D& a, const Point2D& b) { return planar_norm(a.x - b.x, a.y - b.y); }
+inline double distance(const Pose2D& a, const Pose2D& b) { return planar_norm(a.x - b.x, a.y - b.y); }
 
 using Path = std::vector<Pose2D>;
 

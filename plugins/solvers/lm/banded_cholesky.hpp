@@ -1,6 +1,6 @@
 // Cholesky factorisation and solve of a symmetric positive definite band matrix (lower band
 // storage). Golub & Van Loan, Matrix Computations, 4th ed., Algorithm 4.3.5 (band Cholesky):
-// O(n * bandwidth^2) time, O(n * bandwidth) memory. Used by the `lm` solver, whose normal
+// O(n * bandwidth^2) time, O(n * bandwidth) memory, rows stored contiguously. Used by the `lm` solver, whose normal
 // equations are banded because every term reads a few consecutive knots.
 #pragma once
 
@@ -20,24 +20,29 @@ class BandedMatrix {
   void zero() { std::fill(data_.begin(), data_.end(), 0.0); }
   [[nodiscard]] int size() const { return n_; }
   [[nodiscard]] int bandwidth() const { return kd_; }
-  // Element (i, j) with j <= i <= j + bandwidth.
-  double& at(int i, int j) { return data_[static_cast<std::size_t>(j) * (kd_ + 1) + (i - j)]; }
-  [[nodiscard]] double at(int i, int j) const { return data_[static_cast<std::size_t>(j) * (kd_ + 1) + (i - j)]; }
+  // Element (i, j) with i - bandwidth <= j <= i. Rows are stored contiguously (row i holds columns
+  // i - bandwidth .. i), so the dot products of the factorisation run over contiguous memory.
+  double& at(int i, int j) { return data_[index(i, j)]; }
+  [[nodiscard]] double at(int i, int j) const { return data_[index(i, j)]; }
 
   // In-place L L^T factorisation; false when the matrix is not positive definite.
   bool factorize() {
+    const int w = kd_ + 1;
+    double* a = data_.data();
     for (int j = 0; j < n_; ++j) {
       const int first = std::max(0, j - kd_);
-      double d = at(j, j);
-      for (int k = first; k < j; ++k) d -= at(j, k) * at(j, k);
+      const double* row_j = a + static_cast<std::size_t>(j) * w + kd_ - j;  // row_j[k] = L(j, k)
+      double d = row_j[j];
+      for (int k = first; k < j; ++k) d -= row_j[k] * row_j[k];
       if (!(d > 0.0) || !std::isfinite(d)) return false;
       const double l = std::sqrt(d);
-      at(j, j) = l;
+      a[static_cast<std::size_t>(j) * w + kd_] = l;
       const int last = std::min(n_ - 1, j + kd_);
       for (int i = j + 1; i <= last; ++i) {
-        double s = at(i, j);
-        for (int k = std::max(first, i - kd_); k < j; ++k) s -= at(i, k) * at(j, k);
-        at(i, j) = s / l;
+        double* row_i = a + static_cast<std::size_t>(i) * w + kd_ - i;
+        double s = row_i[j];
+        for (int k = std::max(first, i - kd_); k < j; ++k) s -= row_i[k] * row_j[k];
+        row_i[j] = s / l;
       }
     }
     return true;
@@ -58,6 +63,9 @@ class BandedMatrix {
   }
 
  private:
+  [[nodiscard]] std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(i) * (kd_ + 1) + static_cast<std::size_t>(j - i + kd_);
+  }
   int n_ = 0;
   int kd_ = 0;
   std::vector<double> data_;

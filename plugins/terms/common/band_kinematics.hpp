@@ -62,7 +62,7 @@ inline GuardedTimeStep guarded_time_step(double dt) {
 inline SegmentValue segment_length(const Knot& a, const Knot& b, bool exact_arc_length) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double chord = std::hypot(dx, dy);
+  const double chord = planar_norm(dx, dy);
   SegmentValue length;
   length.value = chord;
   if (chord > 0.0) {

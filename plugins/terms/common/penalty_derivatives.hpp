@@ -6,6 +6,8 @@
 // SDK header does not provide), so value and derivative always describe the same branch.
 #pragma once
 
+#include "hanav/term.hpp"
+
 namespace hanav::plugins::terms {
 
 // d/dv penalty_bound_to_interval(v, a, epsilon), the symmetric interval [-a, a].
@@ -32,8 +34,8 @@ inline double penalty_bound_from_above_derivative(double v, double a, double eps
   return v <= a - epsilon ? 0.0 : 1.0;
 }
 
-// term.hpp allows 1..8 residuals per window; terms with a variable number of parts (obstacles,
+// term.hpp allows 1..hanav::kMaxTermResiduals (16) residuals per window; terms with a variable number of parts (obstacles,
 // humans) size their slots against this.
-inline constexpr int kMaxTermResiduals = 8;
+inline constexpr int kMaxTermResiduals = hanav::kMaxTermResiduals;
 
 }  // namespace hanav::plugins::terms

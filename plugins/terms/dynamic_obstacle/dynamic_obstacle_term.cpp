@@ -45,8 +45,8 @@ Status DynamicObstacleTerm::configure(const Params& params, PluginHost& host) {
   }
   if (max_obstacles_ < 1 || max_obstacles_ * (inflated_ ? 2 : 1) > terms::kMaxTermResiduals) {
     return Status::invalid(name +
-                           ": max_obstacles must be 1..4 when dynamic_obstacle_inflation_dist > "
-                           "min_obstacle_dist (two residuals per human, a term has at most 8), 1..8 otherwise");
+                           ": max_obstacles must be 1..8 (two residuals per human with inflation, at most 16 "
+                           "per window)");
   }
   return Status::ok();
 }
@@ -54,7 +54,7 @@ Status DynamicObstacleTerm::configure(const Params& params, PluginHost& host) {
 TermSignature DynamicObstacleTerm::signature() const {
   return {.bands = TermBands::kRobot,
           .window = 1,
-          .residuals = max_obstacles_ * (inflated_ ? 2 : 1),
+          .residuals = slots_ * (inflated_ ? 2 : 1),
           .placement = TermPlacement::kInterior,
           .analytic_jacobian = true};
 }
@@ -79,6 +79,8 @@ Status DynamicObstacleTerm::prepare(const TermCycle& cycle) {
       }
     }
   }
+  // Residual slots this cycle: as many as there are humans to evaluate (at least one).
+  slots_ = std::max(1, std::min(max_obstacles_, static_cast<int>(humans_.size())));
   if (humans_.empty() || band.size() < 3) return Status::ok();
 
   double time = band[0].dt;  // t_1; TEB AddEdgesDynamicObstacles accumulates ΔT the same way
@@ -86,10 +88,10 @@ Status DynamicObstacleTerm::prepare(const TermCycle& cycle) {
     scratch_.clear();
     for (int h = 0; h < static_cast<int>(humans_.size()); ++h) {
       const MovingDisc& d = humans_[static_cast<std::size_t>(h)];
-      const double gap = std::hypot(band[i].x - (d.x + time * d.vx), band[i].y - (d.y + time * d.vy)) - d.radius;
+      const double gap = planar_norm(band[i].x - (d.x + time * d.vx), band[i].y - (d.y + time * d.vy)) - d.radius;
       scratch_.emplace_back(gap, h);
     }
-    const std::size_t keep = std::min(scratch_.size(), static_cast<std::size_t>(max_obstacles_));
+    const std::size_t keep = std::min(scratch_.size(), static_cast<std::size_t>(slots_));
     std::partial_sort(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(keep), scratch_.end());
     KnotHumans& out = knots_[i];
     out.count = static_cast<int>(keep);
@@ -111,7 +113,7 @@ bool DynamicObstacleTerm::evaluate(const TermInput& input, std::span<double> res
     const MovingDisc& h = near.humans[static_cast<std::size_t>(k)];
     const double dx = p.x - (h.x + t * h.vx);
     const double dy = p.y - (h.y + t * h.vy);
-    const double centre_distance = std::hypot(dx, dy);
+    const double centre_distance = planar_norm(dx, dy);
     const double d = centre_distance - robot_radius_ - h.radius;
     const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
     const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
@@ -124,7 +126,7 @@ bool DynamicObstacleTerm::evaluate(const TermInput& input, std::span<double> res
       jacobian[k * kKnotSize + 1] = de0 * uy;
     }
     if (inflated_) {
-      const int row = max_obstacles_ + k;
+      const int row = slots_ + k;
       residuals[static_cast<std::size_t>(row)] =
           sqrt_weight_inflation_ * sdk::penalty_bound_from_below(d, inflation_dist_, 0.0);
       if (jacobian != nullptr) {

@@ -66,6 +66,7 @@ class DynamicObstacleTerm final : public Term {
   double sqrt_weight_obstacle_ = 1.0;
   double sqrt_weight_inflation_ = 1.0;
   int max_obstacles_ = 4;
+  int slots_ = 1;  // humans evaluated per knot this cycle (<= max_obstacles_), set by prepare
   bool inflated_ = true;
   double robot_radius_ = 0.0;
   double epsilon_ = 0.1;  // TermCycle's default until the first prepare

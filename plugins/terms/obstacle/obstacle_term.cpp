@@ -67,8 +67,8 @@ Status ObstacleTerm::configure(const Params& params, PluginHost& host) {
   }
   if (max_per_knot_ < 1 || max_per_knot_ * (inflated_ ? 2 : 1) > terms::kMaxTermResiduals) {
     return Status::invalid(name +
-                           ": max_obstacles_per_knot must be 1..4 when inflation_dist > min_obstacle_dist "
-                           "(two residuals per obstacle, a term has at most 8), 1..8 otherwise");
+                           ": max_obstacles_per_knot must be 1..8 (two residuals per obstacle with inflation, "
+                           "at most 16 per window)");
   }
   return Status::ok();
 }
@@ -76,7 +76,7 @@ Status ObstacleTerm::configure(const Params& params, PluginHost& host) {
 TermSignature ObstacleTerm::signature() const {
   return {.bands = TermBands::kRobot,
           .window = 1,
-          .residuals = max_per_knot_ * (inflated_ ? 2 : 1),
+          .residuals = slots_ * (inflated_ ? 2 : 1),
           .placement = TermPlacement::kInterior,
           .analytic_jacobian = true};
 }
@@ -91,6 +91,7 @@ Status ObstacleTerm::prepare(const TermCycle& cycle) {
   epsilon_ = cycle.penalty_epsilon;
   const std::span<const Knot> band = cycle.robot_band;
   knots_.assign(band.size(), KnotObstacles{});
+  slots_ = 1;  // residual slots this cycle: the most obstacles attached to any knot (at least one)
   points_.clear();
   if (cycle.costmap == nullptr || band.size() < 3) return Status::ok();
   const Costmap& map = *cycle.costmap;
@@ -113,13 +114,16 @@ Status ObstacleTerm::prepare(const TermCycle& cycle) {
       const Point2D c = map.map_to_world(mx, my);
       const double dx = c.x - robot.x;
       const double dy = c.y - robot.y;
-      if (dx * heading_x + dy * heading_y < 0.0 && std::hypot(dx, dy) > behind_robot_dist_) continue;
+      if (dx * heading_x + dy * heading_y < 0.0 && planar_norm(dx, dy) > behind_robot_dist_) continue;
       points_.push_back(c);
     }
   }
 
   // 2. Association per interior knot.
-  for (std::size_t i = 1; i + 1 < band.size(); ++i) associate(band[i], knots_[i]);
+  for (std::size_t i = 1; i + 1 < band.size(); ++i) {
+    associate(band[i], knots_[i]);
+    slots_ = std::max(slots_, knots_[i].count);
+  }
   return Status::ok();
 }
 
@@ -135,7 +139,7 @@ void ObstacleTerm::associate(const Knot& knot, KnotObstacles& out) {
     const Point2D& c = points_[static_cast<std::size_t>(j)];
     const double dx = c.x - knot.x;
     const double dy = c.y - knot.y;
-    const double d = std::hypot(dx, dy) - robot_radius_;
+    const double d = planar_norm(dx, dy) - robot_radius_;
     if (d < force_distance) {
       candidates_.push_back({d, j});
       continue;
@@ -168,7 +172,7 @@ bool ObstacleTerm::evaluate(const TermInput& input, std::span<double> residuals,
     const Point2D& c = attached.centres[static_cast<std::size_t>(k)];
     const double dx = p.x - c.x;
     const double dy = p.y - c.y;
-    const double centre_distance = std::hypot(dx, dy);
+    const double centre_distance = planar_norm(dx, dy);
     const double d = centre_distance - robot_radius_;
     // d d / d (x, y): the unit vector from the obstacle to the knot (0 on top of it).
     const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
@@ -187,7 +191,7 @@ bool ObstacleTerm::evaluate(const TermInput& input, std::span<double> residuals,
       jacobian[k * kKnotSize + 1] = sqrt_weight_obstacle_ * de0 * uy;
     }
     if (inflated_) {
-      const int row = max_per_knot_ + k;
+      const int row = slots_ + k;
       residuals[static_cast<std::size_t>(row)] =
           sqrt_weight_inflation_ * sdk::penalty_bound_from_below(d, inflation_dist_, 0.0);
       if (jacobian != nullptr) {

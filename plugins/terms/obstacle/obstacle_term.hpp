@@ -78,6 +78,7 @@ class ObstacleTerm final : public Term {
   double force_inclusion_factor_ = 1.5;
   double cutoff_factor_ = 5.0;
   int max_per_knot_ = 4;
+  int slots_ = 1;  // obstacles evaluated per knot this cycle (<= max_per_knot_), set by prepare
   bool inflated_ = true;
   double robot_radius_ = 0.0;
   double epsilon_ = 0.1;  // TermCycle's default until the first prepare

@@ -47,7 +47,7 @@ Status ViaPointTerm::prepare(const TermCycle& cycle) {
     double best = std::numeric_limits<double>::max();
     for (int i = std::min(search_from, n - 2); i < n; ++i) {
       const double d =
-          std::hypot(band[static_cast<std::size_t>(i)].x - via.x, band[static_cast<std::size_t>(i)].y - via.y);
+          planar_norm(band[static_cast<std::size_t>(i)].x - via.x, band[static_cast<std::size_t>(i)].y - via.y);
       if (d < best) {
         best = d;
         index = i;
@@ -61,7 +61,7 @@ Status ViaPointTerm::prepare(const TermCycle& cycle) {
     }
     Attached& slot = knots_[static_cast<std::size_t>(index)];
     const Knot& k = band[static_cast<std::size_t>(index)];
-    const double distance = std::hypot(k.x - via.x, k.y - via.y);
+    const double distance = planar_norm(k.x - via.x, k.y - via.y);
     if (!slot.present || distance < slot.distance) slot = {true, {via.x, via.y}, distance};
   }
   return Status::ok();
@@ -77,7 +77,7 @@ bool ViaPointTerm::evaluate(const TermInput& input, std::span<double> residuals,
   if (!via.present) return true;
   const double dx = p.x - via.point.x;
   const double dy = p.y - via.point.y;
-  const double distance = std::hypot(dx, dy);
+  const double distance = planar_norm(dx, dy);
   residuals[0] = distance;
   if (jacobian != nullptr && distance > 0.0) {
     jacobian[0] = dx / distance;

@@ -66,17 +66,25 @@ struct Fixture {
 };
 
 TEST(DynamicObstacleTerm, ResidualLayout) {
+  // One slot per human to evaluate (at least one), two residuals each with inflation.
   const Fixture inflated;
-  EXPECT_EQ(inflated.term.signature().residuals, 8);
+  EXPECT_EQ(inflated.term.signature().residuals, 2);
   EXPECT_EQ(inflated.term.signature().window, 1);
   EXPECT_EQ(inflated.term.signature().placement, hanav::TermPlacement::kInterior);
   EXPECT_TRUE(inflated.term.signature().analytic_jacobian);
-  const Fixture eight({{"dynamic_obstacle_inflation_dist", 0.0}, {"max_obstacles", std::int64_t{8}}});
-  EXPECT_EQ(eight.term.signature().residuals, 8);
+  Fixture three({{"dynamic_obstacle_inflation_dist", 0.0}, {"max_obstacles", std::int64_t{8}}});
+  EXPECT_EQ(three.term.signature().residuals, 1);
+  three.prepare({human(1, 2.0, 1.0, 0.0, 0.0), human(2, 3.0, 1.0, 0.0, 0.0), human(3, 4.0, 1.0, 0.0, 0.0)},
+                straight_band(1.0));
+  EXPECT_EQ(three.term.signature().residuals, 3);
+  Fixture capped({{"max_obstacles", std::int64_t{2}}});
+  capped.prepare({human(1, 2.0, 1.0, 0.0, 0.0), human(2, 3.0, 1.0, 0.0, 0.0), human(3, 4.0, 1.0, 0.0, 0.0)},
+                 straight_band(1.0));
+  EXPECT_EQ(capped.term.signature().residuals, 4);
   hanav::testing::FakeHost host;
   DynamicObstacleTerm term;
   EXPECT_FALSE(term.configure(
-      hanav::testing::params_from_schema(DynamicObstacleTerm::schema(), {{"max_obstacles", std::int64_t{6}}}), host));
+      hanav::testing::params_from_schema(DynamicObstacleTerm::schema(), {{"max_obstacles", std::int64_t{9}}}), host));
 }
 
 TEST(DynamicObstacleTerm, PenaltyAtTheKnotsTime) {
@@ -87,13 +95,13 @@ TEST(DynamicObstacleTerm, PenaltyAtTheKnotsTime) {
   ASSERT_TRUE(e.ok);
   // d = 0 - 0.34 - 0.3 = -0.64.
   EXPECT_NEAR(e.residuals[0], std::sqrt(50.0) * (0.3 + 0.01 + 0.64), 1e-12);
-  EXPECT_NEAR(e.residuals[4], std::sqrt(0.1) * (0.6 + 0.64), 1e-12);
+  EXPECT_NEAR(e.residuals[1], std::sqrt(0.1) * (0.6 + 0.64), 1e-12);
   // At t = 0 it is 1 m away: d = 0.36, inside inflation only.
   const auto now = f.at(2, {1.0, 1.0, 0.0, 0.5}, 0.0, true);
   EXPECT_EQ(now.residuals[0], 0.0);
-  EXPECT_NEAR(now.residuals[4], std::sqrt(0.1) * (0.6 - 0.36), 1e-12);
+  EXPECT_NEAR(now.residuals[1], std::sqrt(0.1) * (0.6 - 0.36), 1e-12);
   // Moving the knot away from the human (-x) lowers the inflation residual.
-  EXPECT_NEAR(now.jacobian_at(4, 0), std::sqrt(0.1), 1e-12);
+  EXPECT_NEAR(now.jacobian_at(1, 0), std::sqrt(0.1), 1e-12);
   // Far away and far in time: zero.
   for (const double r : f.at(2, {1.0, 1.0, 0.0, 0.5}, 10.0).residuals) EXPECT_EQ(r, 0.0);
 }

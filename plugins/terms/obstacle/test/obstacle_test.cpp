@@ -75,23 +75,33 @@ struct Fixture {
   std::vector<Knot> band;
 };
 
-TEST(ObstacleTerm, TwoResidualsPerSlotWithInflation) {
+TEST(ObstacleTerm, SlotsFollowTheMostAttachedObstaclesWithTwoResidualsEachWhenInflated) {
   const Fixture inflated;
-  EXPECT_EQ(inflated.term.signature().residuals, 8);
+  // Before any prepare (and in open space) one slot: clearance + inflation.
+  EXPECT_EQ(inflated.term.signature().residuals, 2);
   EXPECT_EQ(inflated.term.signature().window, 1);
   EXPECT_EQ(inflated.term.signature().placement, hanav::TermPlacement::kInterior);
   EXPECT_TRUE(inflated.term.signature().analytic_jacobian);
   const Fixture plain({{"inflation_dist", 0.2}});
-  EXPECT_EQ(plain.term.signature().residuals, 4);
-  const Fixture eight({{"inflation_dist", 0.0}, {"max_obstacles_per_knot", std::int64_t{8}}});
-  EXPECT_EQ(eight.term.signature().residuals, 8);
+  EXPECT_EQ(plain.term.signature().residuals, 1);
+  // Two obstacles close to knot 2: two slots.
+  hanav::Costmap map = empty_map();
+  set_lethal(map, 1.0, 0.5);
+  set_lethal(map, 1.0, -0.5);
+  Fixture f;
+  f.prepare(&map, straight_band());
+  EXPECT_EQ(f.term.associated(2).size(), 2u);
+  EXPECT_EQ(f.term.signature().residuals, 4);
+  const hanav::Costmap open = empty_map();
+  f.prepare(&open, straight_band());
+  EXPECT_EQ(f.term.signature().residuals, 2);
 }
 
-TEST(ObstacleTerm, RefusesMoreThanEightResiduals) {
+TEST(ObstacleTerm, RefusesMoreThanSixteenResiduals) {
   hanav::testing::FakeHost host;
   ObstacleTerm term;
   const hanav::Status s = term.configure(
-      hanav::testing::params_from_schema(ObstacleTerm::schema(), {{"max_obstacles_per_knot", std::int64_t{5}}}), host);
+      hanav::testing::params_from_schema(ObstacleTerm::schema(), {{"max_obstacles_per_knot", std::int64_t{9}}}), host);
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("max_obstacles_per_knot"), std::string::npos);
 }
@@ -102,15 +112,15 @@ TEST(ObstacleTerm, HandComputedClearanceAndInflation) {
   Fixture f;
   f.prepare(&map, straight_band());
   ASSERT_EQ(f.term.associated(2).size(), 1u);
+  ASSERT_EQ(f.term.signature().residuals, 2);  // one slot: clearance, inflation
   // Knot 2 at (1, 0): d = 0.5 - 0.34 = 0.16; e0 = 0.3 + 0.01 - 0.16; e1 = 0.6 - 0.16.
   const auto e = f.at(2, {1.0, 0.0, 0.0, 0.5}, true);
   ASSERT_TRUE(e.ok);
   EXPECT_NEAR(e.residuals[0], std::sqrt(50.0) * 0.15, 1e-12);
-  EXPECT_NEAR(e.residuals[4], std::sqrt(0.1) * 0.44, 1e-12);
-  for (const int unused : {1, 2, 3, 5, 6, 7}) EXPECT_EQ(e.residuals[static_cast<std::size_t>(unused)], 0.0);
+  EXPECT_NEAR(e.residuals[1], std::sqrt(0.1) * 0.44, 1e-12);
   // Moving towards the obstacle (+y) increases both residuals.
   EXPECT_NEAR(e.jacobian_at(0, 1), std::sqrt(50.0), 1e-12);
-  EXPECT_NEAR(e.jacobian_at(4, 1), std::sqrt(0.1), 1e-12);
+  EXPECT_NEAR(e.jacobian_at(1, 1), std::sqrt(0.1), 1e-12);
   EXPECT_NEAR(e.jacobian_at(0, 0), 0.0, 1e-12);
   // The association is fixed for the cycle; the residual follows the knot.
   const auto away = f.at(2, {1.0, -1.0, 0.0, 0.5});
@@ -123,9 +133,11 @@ TEST(ObstacleTerm, ZeroWhenClearOfEveryObstacle) {
   set_lethal(map, 1.0, -0.8);  // d = 0.46: beyond min_obstacle_dist + ε, inside inflation_dist
   Fixture f;
   f.prepare(&map, straight_band());
+  const int slots = f.term.signature().residuals / 2;
+  ASSERT_EQ(slots, 2);
   const auto e = f.at(2, {1.0, 0.0, 0.0, 0.5});
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(e.residuals[static_cast<std::size_t>(k)], 0.0);
-  const double inflation = e.residuals[4] + e.residuals[5];
+  for (int k = 0; k < slots; ++k) EXPECT_EQ(e.residuals[static_cast<std::size_t>(k)], 0.0);
+  const double inflation = e.residuals[2] + e.residuals[3];
   EXPECT_NEAR(inflation, std::sqrt(0.1) * (0.6 - 0.46), 1e-9);
   Fixture g({{"inflation_dist", 0.0}});
   g.prepare(&map, straight_band());
