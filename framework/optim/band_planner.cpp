@@ -14,6 +14,8 @@ namespace {
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
 
+constexpr double kConstraintTolerance = 1e-3;  // largest accepted violation of a hard constraint
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -279,6 +281,12 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     result.final_cost = problem_.cost();  // measured the same way for every solver
     multiplier *= settings_.weight_adapt_factor;
     if (solved.status == SolveStatus::kDeadline) break;
+  }
+  // Hard limits (role: constraint) that the solver left violated make the plan unusable.
+  const bool has_constraints = std::any_of(terms_.begin(), terms_.end(), [](const PlannerTerm& t) { return t.constraint; });
+  if (has_constraints && !(result.last_solve.max_constraint_violation <= kConstraintTolerance)) {
+    return fail(std::move(result), Status::no_solution(fmt::format("solver '{}' left hard constraints violated by {:.3g}",
+                                                                 solver_name_, result.last_solve.max_constraint_violation)));
   }
   for (const Knot& k : band_) {
     if (!std::isfinite(k.x) || !std::isfinite(k.y) || !std::isfinite(k.theta) || !std::isfinite(k.dt)) {

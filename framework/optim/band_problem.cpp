@@ -253,7 +253,12 @@ void BandProblem::jacobian_structure(std::span<int> rows, std::span<int> cols) c
 }
 
 bool BandProblem::jacobian_values(std::span<double> values) {
-  for (int i = 0; i < residual_blocks_; ++i) {
+  return fill_jacobian(0, residual_blocks_, values);
+}
+
+// Jacobian entries of blocks [first, last) in the triplet order of the structure.
+bool BandProblem::fill_jacobian(int first, int last, std::span<double> values) {
+  for (int i = first; i < last; ++i) {
     const Block& b = blocks_[static_cast<std::size_t>(i)];
     double* full = scratch_jac_.data();
     if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
@@ -312,18 +317,7 @@ void BandProblem::constraint_jacobian_structure(std::span<int> rows, std::span<i
 }
 
 bool BandProblem::constraint_jacobian_values(std::span<double> values) {
-  for (std::size_t i = static_cast<std::size_t>(residual_blocks_); i < blocks_.size(); ++i) {
-    const Block& b = blocks_[i];
-    double* full = scratch_jac_.data();
-    if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
-    int pos = b.jac_offset;
-    const int columns = 4 * b.knots;
-    for (int r = 0; r < b.rows; ++r)
-      for (int k = 0; k < b.knots; ++k)
-        for (int c = 0; c < 4; ++c)
-          if (b.var[4 * k + c] >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
-  }
-  return true;
+  return fill_jacobian(residual_blocks_, static_cast<int>(blocks_.size()), values);
 }
 
 double BandProblem::cost() {

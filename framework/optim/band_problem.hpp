@@ -99,6 +99,7 @@ class BandProblem final : public ProblemView {
                  int human_band, int human_start);
   // Evaluates block `b` with knots taken from `x` (flat) or `group_values`; fills `residuals` and the
   // full per-knot Jacobian `full` (rows x 4*knots) when non-null. Weighted.
+  bool fill_jacobian(int first_block, int last_block, std::span<double> values);
   bool evaluate(const Block& b, const double* x, std::span<const double* const> group_values, double* residuals,
                 double* full);
 

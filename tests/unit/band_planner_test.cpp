@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "framework/config/param_validation.hpp"
 #include "framework/optim/band_planner.hpp"
 #include "framework/pipeline/plugin_host_impl.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
@@ -64,6 +65,18 @@ class SpeedTerm final : public hanav::Term {
     return true;
   }
   bool nan_ = false;
+};
+
+// r = max(0, |ds| / dt - 0.5): a speed limit alone (used as a constraint).
+class SpeedLimitTerm final : public hanav::Term {
+ public:
+  hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
+  hanav::TermSignature signature() const override { return {hanav::TermBands::kRobot, 2, 1, hanav::TermPlacement::kEveryWindow, false}; }
+  bool evaluate(const hanav::TermInput& in, std::span<double> r, double*) const override {
+    const double dx = in.robot[1].x - in.robot[0].x, dy = in.robot[1].y - in.robot[0].y;
+    r[0] = std::max(0.0, std::hypot(dx, dy) / std::max(in.robot[0].dt, 1e-6) - 0.5);
+    return true;
+  }
 };
 
 hanav::Path straight_path(double length, double step = 0.1) {
@@ -332,4 +345,41 @@ TEST_F(BandPlannerTest, InfeasibleFirstPosesGiveZeroCommand) {
   EXPECT_FALSE(r.status);
   EXPECT_NE(r.status.message().find("not feasible"), std::string::npos) << r.status.message();
   EXPECT_EQ(r.command.vx, 0.0);
+}
+
+TEST_F(BandPlannerTest, HardConstraintsAreHonouredOrTheCycleFails) {
+  const hf::RegisteredPlugin* entry = registry_.find(hanav::PluginKind::kSolver, "ipopt");
+  ASSERT_NE(entry, nullptr);
+  hf::PluginPtr<hanav::Solver> solver;
+  ASSERT_TRUE(registry_.create<hanav::Solver>("ipopt", solver));
+  hanav::Params params;
+  ASSERT_TRUE(hf::default_params(entry->descriptor.schema, params));
+  ASSERT_TRUE(solver->configure(params, host_));
+  // The speed limit as a constraint, and time-optimality pulling the band faster than it.
+  std::vector<opt::PlannerTerm> terms;
+  terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
+  terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 10.0, false, false});
+  terms.push_back({"speed", hf::PluginPtr<hanav::Term>(new SpeedLimitTerm()), 1.0, true, false});
+  opt::BandPlannerSettings settings;
+  settings.feasibility_check_poses = 0;
+  settings.solve_budget_ms = 10000.0;
+  opt::BandPlanner planner;
+  ASSERT_TRUE(planner.configure(settings, hanav::RobotLimits{}, std::move(terms), std::move(solver), "ipopt"));
+  const hanav::Path path = straight_path(3.0);
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  const opt::PlanResult r = planner.plan(request);
+  if (r.status) {
+    double fastest = 0.0;
+    for (std::size_t i = 0; i + 1 < r.band.size(); ++i) {
+      fastest = std::max(fastest, std::hypot(r.band[i + 1].x - r.band[i].x, r.band[i + 1].y - r.band[i].y) / r.band[i].dt);
+    }
+    EXPECT_LE(fastest, 0.5 + 1e-3);
+  } else {
+    // A plan that breaks a hard limit is never handed out: a status and a zero command instead.
+    EXPECT_NE(r.status.message().find("hard constraints"), std::string::npos) << r.status.message();
+    EXPECT_EQ(r.command.vx, 0.0);
+    EXPECT_TRUE(r.band.empty());
+  }
 }
