@@ -158,6 +158,7 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
     const int g = group_of(b.knot[k]);
     if (g >= 0) b.groups.push_back(g);
     for (int c = 0; c < 4; ++c) b.var[4 * k + c] = var_index(b.knot[k], c);
+    b.stored[k] = &band(b.knot[k].band)[static_cast<std::size_t>(b.knot[k].index)];
   }
   if (b.groups.empty()) return;  // nothing to optimise in this window
   blocks_.push_back(std::move(b));
@@ -166,24 +167,29 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
 bool BandProblem::evaluate(const Block& b, const double* x, std::span<const double* const> group_values,
                            double* residuals, double* full) {
   Knot knots[kMaxWindowKnots];
-  int group_position = 0;
-  for (int k = 0; k < b.knots; ++k) {
-    const KnotRef& ref = b.knot[k];
-    const Knot& stored = band(ref.band)[static_cast<std::size_t>(ref.index)];
-    double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
-    const int* vars = b.var + 4 * k;
-    const bool has_group = vars[3] >= 0;  // every knot with variables has a free dt
-    for (int c = 0; c < 4; ++c) {
-      const int var = vars[c];
-      if (var < 0) continue;
-      if (!group_values.empty()) {
-        v[c] = group_values[static_cast<std::size_t>(group_position)][ref.index == 0 ? 0 : c];
-      } else {
-        v[c] = x[var];
-      }
+  if (group_values.empty()) {
+    // Hot path (residuals, Jacobian): free components from the flat vector, fixed ones from the band.
+    for (int k = 0; k < b.knots; ++k) {
+      const Knot& s = *b.stored[k];
+      const int* v = b.var + 4 * k;
+      knots[k] = {v[0] >= 0 ? x[v[0]] : s.x, v[1] >= 0 ? x[v[1]] : s.y, v[2] >= 0 ? x[v[2]] : s.theta,
+                  v[3] >= 0 ? x[v[3]] : s.dt};
     }
-    if (has_group) ++group_position;
-    knots[k] = {v[0], v[1], v[2], v[3]};
+  } else {
+    int group_position = 0;
+    for (int k = 0; k < b.knots; ++k) {
+      const Knot& stored = *b.stored[k];
+      double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
+      const int* vars = b.var + 4 * k;
+      if (vars[3] < 0) {  // every knot with variables has a free dt
+        knots[k] = stored;
+        continue;
+      }
+      const double* g = group_values[static_cast<std::size_t>(group_position++)];
+      for (int c = 0; c < 4; ++c)
+        if (vars[c] >= 0) v[c] = g[b.knot[k].index == 0 ? 0 : c];
+      knots[k] = {v[0], v[1], v[2], v[3]};
+    }
   }
   // Robot knots first, then human knots (robot-only, human-only or robot-and-human windows).
   TermInput in;

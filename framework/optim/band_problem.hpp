@@ -82,6 +82,7 @@ class BandProblem final : public ProblemView {
     int knots = 0;               // robot knots first, then human knots
     KnotRef knot[kMaxWindowKnots];
     int var[4 * kMaxWindowKnots];  // variable index of (knot, component), -1 when fixed
+    const Knot* stored[kMaxWindowKnots];  // the knots in their bands (valid until the next build)
     int robot_knots = 0;
     int first_index = 0;
     int band_size = 0;

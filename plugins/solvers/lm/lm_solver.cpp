@@ -65,25 +65,46 @@ double LmSolver::cost_of(std::span<const double> r) const {
   return c;
 }
 
+void LmSolver::accumulate_row(const int* col, const double* val, int count, double residual) {
+  for (int a = 0; a < count; ++a) {
+    gradient_[static_cast<std::size_t>(col[a])] += val[a] * residual;
+    for (int b = 0; b < count; ++b)
+      if (col[b] <= col[a]) normal_.at(col[a], col[b]) += val[a] * val[b];
+  }
+}
+
 bool LmSolver::linearize(ProblemView& problem, bool residuals_known) {
   if (!residuals_known && !problem.residuals(residuals_)) return false;
   if (!problem.jacobian_values(jac_)) return false;
   normal_.zero();
   std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  constexpr int kRowBuffer = 64;
+  int nz_col[kRowBuffer];
+  double nz_val[kRowBuffer];
   for (int r = 0; r < m_; ++r) {
     const double rv = residuals_[static_cast<std::size_t>(r)];
-    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
-      const int ea = order_[p];
-      const int ca = cols_[ea];
-      const double ja = jac_[ea];
-      if (ja == 0.0) continue;  // inactive penalties have zero rows: most of a band's Jacobian
-      gradient_[static_cast<std::size_t>(ca)] += ja * rv;
-      for (int q = row_begin_[r]; q < row_begin_[r + 1]; ++q) {
-        const int eb = order_[q];
-        const int cb = cols_[eb];
-        if (cb <= ca) normal_.at(ca, cb) += ja * jac_[eb];
+    if (row_begin_[r + 1] - row_begin_[r] > kRowBuffer) {
+      // An unusually dense row: all pairs straight from the triplets.
+      for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+        const int ea = order_[p];
+        gradient_[static_cast<std::size_t>(cols_[ea])] += jac_[ea] * rv;
+        for (int q = row_begin_[r]; q < row_begin_[r + 1]; ++q) {
+          const int eb = order_[q];
+          if (cols_[eb] <= cols_[ea]) normal_.at(cols_[ea], cols_[eb]) += jac_[ea] * jac_[eb];
+        }
       }
+      continue;
     }
+    // The row's non-zero entries only (inactive penalties have zero rows: most of a band's Jacobian).
+    int nz = 0;
+    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+      const int e = order_[p];
+      if (jac_[e] == 0.0) continue;
+      nz_col[nz] = cols_[e];
+      nz_val[nz] = jac_[e];
+      ++nz;
+    }
+    accumulate_row(nz_col, nz_val, nz, rv);
   }
   for (double g : gradient_) if (!std::isfinite(g)) return false;
   return true;

@@ -30,6 +30,7 @@ class LmSolver final : public Solver {
   // `residuals_known` (they are in residuals_ already).
   bool linearize(ProblemView& problem, bool residuals_known = false);
   double cost_of(std::span<const double> r) const;
+  void accumulate_row(const int* col, const double* val, int count, double residual);
 
   double tau_ = 1e-5;            // initial damping relative to max diag(J^T J)
   int max_retries_ = 10;
