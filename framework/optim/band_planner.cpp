@@ -69,6 +69,10 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
                                          "is least-squares only); use role: penalty or a solver with constraints, e.g. "
                                          "ipopt", t.name, solver_name_));
     }
+    if (t.constraint && (s.constraint_rows < 1 || s.constraint_rows > kMaxTermResiduals)) {
+      return Status::invalid(fmt::format("term '{}' has role constraint, but it offers no hard-constraint form "
+                                         "(evaluate_constraints); use role: penalty", t.name));
+    }
   }
   return Status::ok();
 }

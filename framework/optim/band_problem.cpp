@@ -142,7 +142,8 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
   Block b;
   b.term = term_index;
   b.constraint = constraint;
-  b.rows = sig.residuals;
+  b.rows = constraint ? sig.constraint_rows : sig.residuals;
+  if (b.rows <= 0) return;
   b.first_index = start;
   const Band& knots = band(band_index);
   b.band_size = static_cast<int>(knots.size());
@@ -205,6 +206,13 @@ bool BandProblem::evaluate(const Block& b, const double* x, std::span<const doub
   const BoundTerm& t = terms_[static_cast<std::size_t>(b.term)];
   const TermSignature& sig = signatures_[static_cast<std::size_t>(b.term)];
   std::span<double> r(residuals, static_cast<std::size_t>(b.rows));
+  if (b.constraint) {
+    // The signed hard-constraint form: analytic Jacobian, no weight.
+    if (!t.term->evaluate_constraints(in, r, full)) return false;
+    for (double v : r)
+      if (!std::isfinite(v)) return false;
+    return true;
+  }
   const bool analytic = sig.analytic_jacobian;
   if (!t.term->evaluate(in, r, full != nullptr && analytic ? full : nullptr)) return false;
   if (full != nullptr && !analytic) {
@@ -304,7 +312,7 @@ bool BandProblem::evaluate_block(int index, std::span<const double* const> group
 }
 
 void BandProblem::constraint_bounds(std::span<double> lower, std::span<double> upper) const {
-  // A constraint term's residual is a penalty (>= 0, zero where the limit holds): require it to be 0.
+  // evaluate_constraints gives g(x) <= 0 (term.hpp).
   std::fill(lower.begin(), lower.end(), -std::numeric_limits<double>::infinity());
   std::fill(upper.begin(), upper.end(), 0.0);
 }

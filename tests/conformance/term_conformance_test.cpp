@@ -412,6 +412,51 @@ TEST_P(TermConformance, AnalyticJacobianMatchesCentralDifferences) {
   EXPECT_LE(kinks, kWindows / 10) << "too many samples needed a second look";
 }
 
+// Terms offering a hard-constraint form (role: constraint): finite signed values of the declared
+// count and an analytic Jacobian that matches central differences.
+TEST_P(TermConformance, ConstraintFormJacobianMatchesCentralDifferences) {
+  const int rows = signature_.constraint_rows;
+  if (rows == 0) GTEST_SKIP() << "the term offers no hard-constraint form";
+  ASSERT_LE(rows, hanav::kMaxTermResiduals);
+  const int cols = columns();
+  int disagreements = 0;
+  for (int trial = 0; trial < kWindows; ++trial) {
+    Window w = random_window(signature_, rng_);
+    std::vector<double> g(static_cast<std::size_t>(rows)), jac(static_cast<std::size_t>(rows * cols), kNan);
+    ASSERT_TRUE(term_->evaluate_constraints(w.input, g, jac.data())) << "window " << trial;
+    for (double v : g) EXPECT_TRUE(std::isfinite(v));
+    for (double v : jac) ASSERT_TRUE(std::isfinite(v)) << "constraint Jacobian not fully written";
+    // Central differences over every knot variable of the window (robot knots, then human knots).
+    double worst = 0.0;
+    int column = 0;
+    for (std::vector<Knot>* band : {&w.robot, &w.human}) {
+      for (Knot& k : *band) {
+        for (double* v : {&k.x, &k.y, &k.theta, &k.dt}) {
+          const double saved = *v, h = 1e-6;
+          std::vector<double> gp(g.size()), gm(g.size());
+          *v = saved + h;
+          w.bind(w.input.first_index);
+          ASSERT_TRUE(term_->evaluate_constraints(w.input, gp, nullptr));
+          *v = saved - h;
+          w.bind(w.input.first_index);
+          ASSERT_TRUE(term_->evaluate_constraints(w.input, gm, nullptr));
+          *v = saved;
+          w.bind(w.input.first_index);
+          for (int r = 0; r < rows; ++r) {
+            const double numeric = (gp[static_cast<std::size_t>(r)] - gm[static_cast<std::size_t>(r)]) / (2 * h);
+            worst = std::max(worst, std::abs(numeric - jac[static_cast<std::size_t>(r * cols + column)]) /
+                                        std::max(1.0, std::abs(numeric)));
+          }
+          ++column;
+        }
+      }
+    }
+    if (worst > 1e-4) ++disagreements;
+  }
+  // Constraint forms are smooth except at a few sign and angle kinks.
+  EXPECT_LE(disagreements, kWindows / 10);
+}
+
 TEST_P(TermConformance, DegenerateWindowsGiveFiniteResiduals) {
   const SyntheticCycle& s = synthetic();
   const hanav::Point2D via{s.via_points[0].x, s.via_points[0].y};

@@ -11,6 +11,7 @@
 #include "framework/optim/band_planner.hpp"
 #include "framework/pipeline/plugin_host_impl.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
+#include "hanav/sdk/penalties.hpp"
 
 namespace hf = hanav::framework;
 namespace opt = hanav::framework::optim;
@@ -75,6 +76,27 @@ class SpeedLimitTerm final : public hanav::Term {
   bool evaluate(const hanav::TermInput& in, std::span<double> r, double*) const override {
     const double dx = in.robot[1].x - in.robot[0].x, dy = in.robot[1].y - in.robot[0].y;
     r[0] = std::max(0.0, std::hypot(dx, dy) / std::max(in.robot[0].dt, 1e-6) - 0.5);
+    return true;
+  }
+};
+
+// A constraint no band can meet (g = 1 > 0 everywhere): the planner must refuse the result.
+class ImpossibleConstraintTerm final : public hanav::Term {
+ public:
+  hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
+  hanav::TermSignature signature() const override {
+    hanav::TermSignature s{hanav::TermBands::kRobot, 2, 1, hanav::TermPlacement::kEveryWindow, true};
+    s.constraint_rows = 1;
+    return s;
+  }
+  bool evaluate(const hanav::TermInput&, std::span<double> r, double* j) const override {
+    r[0] = 0.0;
+    if (j != nullptr) std::fill_n(j, 8, 0.0);
+    return true;
+  }
+  bool evaluate_constraints(const hanav::TermInput& in, std::span<double> g, double* j) const override {
+    g[0] = 1.0 + 0.0 * in.robot[0].x;
+    if (j != nullptr) std::fill_n(j, 8, 0.0);
     return true;
   }
 };
@@ -347,7 +369,68 @@ TEST_F(BandPlannerTest, InfeasibleFirstPosesGiveZeroCommand) {
   EXPECT_EQ(r.command.vx, 0.0);
 }
 
-TEST_F(BandPlannerTest, HardConstraintsAreHonouredOrTheCycleFails) {
+TEST_F(BandPlannerTest, ATermWithoutAConstraintFormCannotBeAConstraint) {
+  hf::PluginPtr<hanav::Solver> solver;
+  ASSERT_TRUE(registry_.create<hanav::Solver>("ipopt", solver));
+  std::vector<opt::PlannerTerm> terms;
+  terms.push_back({"nodes.local.terms.2", hf::PluginPtr<hanav::Term>(new SpeedLimitTerm()), 1.0, true, false});
+  opt::BandPlanner planner;
+  const hanav::Status s = planner.configure({}, hanav::RobotLimits{}, std::move(terms), std::move(solver), "ipopt");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("offers no hard-constraint form"), std::string::npos) << s.message();
+}
+
+// The real `velocity` term as a hard constraint under ipopt, with time-optimality pushing against it.
+TEST_F(BandPlannerTest, IpoptHoldsTheVelocityLimitsAsHardConstraints) {
+  hanav::RobotLimits robot;
+  robot.max_vel_y = 0.0;
+  hf::PluginHostImpl host("nodes.local.terms", robot);
+  const auto make = [&](const char* kind_name, hanav::PluginKind kind, hf::PluginPtr<hanav::Plugin>& out) {
+    const hf::RegisteredPlugin* entry = registry_.find(kind, kind_name);
+    ASSERT_NE(entry, nullptr) << kind_name;
+    ASSERT_TRUE(registry_.create(kind, kind_name, out));
+    hanav::Params params;
+    ASSERT_TRUE(hf::default_params(entry->descriptor.schema, params));
+    ASSERT_TRUE(out->configure(params, host));
+  };
+  hf::PluginPtr<hanav::Plugin> solver, velocity, time;
+  make("ipopt", hanav::PluginKind::kSolver, solver);
+  make("velocity", hanav::PluginKind::kTerm, velocity);
+  make("time_optimal", hanav::PluginKind::kTerm, time);
+  const auto as_term = [](hf::PluginPtr<hanav::Plugin>& p) {
+    return hf::PluginPtr<hanav::Term>(static_cast<hanav::Term*>(p.release()), p.get_deleter());
+  };
+  std::vector<opt::PlannerTerm> terms;
+  terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
+  terms.push_back({"time_optimal", as_term(time), 10.0, false, false});
+  terms.push_back({"velocity", as_term(velocity), 1.0, true, false});
+  opt::BandPlannerSettings settings;
+  settings.feasibility_check_poses = 0;
+  settings.inner_iterations = 50;
+  settings.solve_budget_ms = 10000.0;
+  opt::BandPlanner planner;
+  ASSERT_TRUE(planner.configure(settings, robot,std::move(terms),
+                                hf::PluginPtr<hanav::Solver>(static_cast<hanav::Solver*>(solver.release()), solver.get_deleter()),
+                                "ipopt"));
+  const hanav::Path path = straight_path(3.0);
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  const opt::PlanResult r = planner.plan(request);
+  ASSERT_TRUE(r.status) << r.status.message();
+  double fastest = 0.0;
+  for (std::size_t i = 0; i + 1 < r.band.size(); ++i) {
+    // TEB's speed (mission_spec.md §1.2): chord / dt signed by fast_sigmoid(100 * forward).
+    const double dx = r.band[i + 1].x - r.band[i].x, dy = r.band[i + 1].y - r.band[i].y;
+    const double forward = dx * std::cos(r.band[i].theta) + dy * std::sin(r.band[i].theta);
+    fastest = std::max(fastest, std::hypot(dx, dy) / r.band[i].dt * hanav::sdk::fast_sigmoid(100.0 * forward));
+  }
+  // As a penalty, weight 10 on time pushes the speed past max_vel_x; as a constraint it holds.
+  EXPECT_LE(fastest, robot.max_vel_x + 1e-3);
+  EXPECT_GT(fastest, 0.8 * robot.max_vel_x);
+}
+
+TEST_F(BandPlannerTest, APlanThatBreaksAHardConstraintIsNeverHandedOut) {
   const hf::RegisteredPlugin* entry = registry_.find(hanav::PluginKind::kSolver, "ipopt");
   ASSERT_NE(entry, nullptr);
   hf::PluginPtr<hanav::Solver> solver;
@@ -355,11 +438,9 @@ TEST_F(BandPlannerTest, HardConstraintsAreHonouredOrTheCycleFails) {
   hanav::Params params;
   ASSERT_TRUE(hf::default_params(entry->descriptor.schema, params));
   ASSERT_TRUE(solver->configure(params, host_));
-  // The speed limit as a constraint, and time-optimality pulling the band faster than it.
   std::vector<opt::PlannerTerm> terms;
   terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
-  terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 10.0, false, false});
-  terms.push_back({"speed", hf::PluginPtr<hanav::Term>(new SpeedLimitTerm()), 1.0, true, false});
+  terms.push_back({"impossible", hf::PluginPtr<hanav::Term>(new ImpossibleConstraintTerm()), 1.0, true, false});
   opt::BandPlannerSettings settings;
   settings.feasibility_check_poses = 0;
   settings.solve_budget_ms = 10000.0;
@@ -370,16 +451,8 @@ TEST_F(BandPlannerTest, HardConstraintsAreHonouredOrTheCycleFails) {
   request.goal = path.back();
   request.global_path = &path;
   const opt::PlanResult r = planner.plan(request);
-  if (r.status) {
-    double fastest = 0.0;
-    for (std::size_t i = 0; i + 1 < r.band.size(); ++i) {
-      fastest = std::max(fastest, std::hypot(r.band[i + 1].x - r.band[i].x, r.band[i + 1].y - r.band[i].y) / r.band[i].dt);
-    }
-    EXPECT_LE(fastest, 0.5 + 1e-3);
-  } else {
-    // A plan that breaks a hard limit is never handed out: a status and a zero command instead.
-    EXPECT_NE(r.status.message().find("hard constraints"), std::string::npos) << r.status.message();
-    EXPECT_EQ(r.command.vx, 0.0);
-    EXPECT_TRUE(r.band.empty());
-  }
+  ASSERT_FALSE(r.status);
+  EXPECT_NE(r.status.message().find("hard constraints"), std::string::npos) << r.status.message();
+  EXPECT_EQ(r.command.vx, 0.0);
+  EXPECT_TRUE(r.band.empty());
 }

@@ -67,6 +67,9 @@ struct TermSignature {
   int residuals = 1;   // residuals per window, 1..kMaxTermResiduals; may change after prepare()
   TermPlacement placement = TermPlacement::kEveryWindow;
   bool analytic_jacobian = false;  // false: the framework differentiates numerically
+  // Rows of the signed hard-constraint form offered by evaluate_constraints (0: none; a pipeline
+  // may then not give this term `role: constraint`). 0..kMaxTermResiduals.
+  int constraint_rows = 0;
 };
 
 // Per-cycle data a term may precompute from (valid during `prepare` only).
@@ -103,6 +106,13 @@ class Term : public Plugin {
   // Hot. `residuals.size() == signature().residuals`. `jacobian` is null or points at
   // residuals x (kKnotSize * window * bands) doubles, row-major; written only if analytic.
   virtual bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const = 0;
+  // Hot, optional: the term as hard constraints g(x) <= 0, signed (negative inside the limits, e.g.
+  // v - v_max), so that constrained solvers see a smooth boundary; used for `role: constraint`.
+  // `g.size() == signature().constraint_rows`; the Jacobian (same layout as evaluate) is analytic
+  // and written whenever `jacobian` is not null. Default: not offered.
+  virtual bool evaluate_constraints(const TermInput& /*input*/, std::span<double> /*g*/, double* /*jacobian*/) const {
+    return false;
+  }
 };
 
 }  // namespace hanav

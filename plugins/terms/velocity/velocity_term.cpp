@@ -67,7 +67,35 @@ TermSignature VelocityTerm::signature() const {
           .window = 2,
           .residuals = variant_ == Variant::kHolonomic ? 3 : 2,
           .placement = TermPlacement::kEveryWindow,
-          .analytic_jacobian = true};
+          .analytic_jacobian = true,
+          .constraint_rows = variant_ == Variant::kHolonomic ? 6 : 4};
+}
+
+// Hard limits as signed constraints g <= 0 (for constrained solvers, e.g. ipopt): upper and lower
+// bound of each speed, without TEB's penalty epsilon.
+bool VelocityTerm::evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const {
+  const Knot& a = input.robot[0];
+  const Knot& b = input.robot[1];
+  int row = 0;
+  const auto bound = [&](const SegmentValue& value, double upper, double lower) {
+    g[static_cast<std::size_t>(row)] = value.value - upper;  // value <= upper
+    if (jacobian != nullptr) write_row(jacobian, row, 1.0, value);
+    ++row;
+    g[static_cast<std::size_t>(row)] = lower - value.value;  // value >= lower
+    if (jacobian != nullptr) write_row(jacobian, row, -1.0, value);
+    ++row;
+  };
+  if (variant_ == Variant::kDiffDrive) {
+    bound(terms::signed_speed(a, b, exact_arc_length_), max_vel_x_, -max_vel_x_backwards_);
+  } else {
+    const terms::BodyVelocity v = terms::body_velocity(a, b);
+    bound(v.vx, max_vel_x_, -max_vel_x_backwards_);
+    bound(v.vy, max_vel_y_, -max_vel_y_);
+  }
+  bound(terms::turn_rate(a, b), max_vel_theta_, -max_vel_theta_);
+  for (const double v : g)
+    if (!std::isfinite(v)) return false;
+  return true;
 }
 
 Status VelocityTerm::prepare(const TermCycle& cycle) {

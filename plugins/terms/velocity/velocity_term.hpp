@@ -34,6 +34,7 @@ class VelocityTerm final : public Term {
   [[nodiscard]] TermSignature signature() const override;
   Status prepare(const TermCycle& cycle) override;
   bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const override;
+  bool evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const override;
 
   [[nodiscard]] Variant variant() const { return variant_; }
 
