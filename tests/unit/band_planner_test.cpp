@@ -380,7 +380,7 @@ TEST_F(BandPlannerTest, ATermWithoutAConstraintFormCannotBeAConstraint) {
   EXPECT_NE(s.message().find("offers no hard-constraint form"), std::string::npos) << s.message();
 }
 
-// The real `velocity` term as a hard constraint under ipopt, with time-optimality pushing against it.
+// The real `velocity` and `acceleration` terms as hard constraints under ipopt, with time-optimality pushing against it.
 TEST_F(BandPlannerTest, IpoptHoldsTheVelocityLimitsAsHardConstraints) {
   hanav::RobotLimits robot;
   robot.max_vel_y = 0.0;
@@ -393,9 +393,10 @@ TEST_F(BandPlannerTest, IpoptHoldsTheVelocityLimitsAsHardConstraints) {
     ASSERT_TRUE(hf::default_params(entry->descriptor.schema, params));
     ASSERT_TRUE(out->configure(params, host));
   };
-  hf::PluginPtr<hanav::Plugin> solver, velocity, time;
+  hf::PluginPtr<hanav::Plugin> solver, velocity, acceleration, time;
   make("ipopt", hanav::PluginKind::kSolver, solver);
   make("velocity", hanav::PluginKind::kTerm, velocity);
+  make("acceleration", hanav::PluginKind::kTerm, acceleration);
   make("time_optimal", hanav::PluginKind::kTerm, time);
   const auto as_term = [](hf::PluginPtr<hanav::Plugin>& p) {
     return hf::PluginPtr<hanav::Term>(static_cast<hanav::Term*>(p.release()), p.get_deleter());
@@ -404,6 +405,7 @@ TEST_F(BandPlannerTest, IpoptHoldsTheVelocityLimitsAsHardConstraints) {
   terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
   terms.push_back({"time_optimal", as_term(time), 10.0, false, false});
   terms.push_back({"velocity", as_term(velocity), 1.0, true, false});
+  terms.push_back({"acceleration", as_term(acceleration), 1.0, true, false});
   opt::BandPlannerSettings settings;
   settings.feasibility_check_poses = 0;
   settings.inner_iterations = 50;
@@ -418,16 +420,21 @@ TEST_F(BandPlannerTest, IpoptHoldsTheVelocityLimitsAsHardConstraints) {
   request.global_path = &path;
   const opt::PlanResult r = planner.plan(request);
   ASSERT_TRUE(r.status) << r.status.message();
-  double fastest = 0.0;
+  double fastest = 0.0, hardest = 0.0, previous = 0.0;
   for (std::size_t i = 0; i + 1 < r.band.size(); ++i) {
     // TEB's speed (mission_spec.md §1.2): chord / dt signed by fast_sigmoid(100 * forward).
     const double dx = r.band[i + 1].x - r.band[i].x, dy = r.band[i + 1].y - r.band[i].y;
     const double forward = dx * std::cos(r.band[i].theta) + dy * std::sin(r.band[i].theta);
-    fastest = std::max(fastest, std::hypot(dx, dy) / r.band[i].dt * hanav::sdk::fast_sigmoid(100.0 * forward));
+    const double v = std::hypot(dx, dy) / r.band[i].dt * hanav::sdk::fast_sigmoid(100.0 * forward);
+    fastest = std::max(fastest, v);
+    // TEB's interior acceleration: 2 (v2 - v1) / (dt1 + dt2).
+    if (i > 0) hardest = std::max(hardest, std::abs(2.0 * (v - previous) / (r.band[i - 1].dt + r.band[i].dt)));
+    previous = v;
   }
+  EXPECT_LE(hardest, robot.acc_lim_x + 1e-3);
   // As a penalty, weight 10 on time pushes the speed past max_vel_x; as a constraint it holds.
   EXPECT_LE(fastest, robot.max_vel_x + 1e-3);
-  EXPECT_GT(fastest, 0.8 * robot.max_vel_x);
+  EXPECT_GT(fastest, 0.5 * robot.max_vel_x);
 }
 
 TEST_F(BandPlannerTest, APlanThatBreaksAHardConstraintIsNeverHandedOut) {

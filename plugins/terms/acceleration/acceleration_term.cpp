@@ -51,7 +51,17 @@ WindowValue<Knots> rate_of_change(const WindowValue<Knots>& first, const WindowV
 // r = scale · penalty_bound_to_interval(value, limit, epsilon), and its Jacobian row.
 template <int Knots>
 void bound(const WindowValue<Knots>& value, double limit, double epsilon, double scale, int row,
-           std::span<double> residuals, double* jacobian) {
+           std::span<double> residuals, double* jacobian, bool constraint) {
+  if (constraint) {
+    // Signed hard-constraint form (evaluate_constraints): -limit <= value <= limit, no epsilon.
+    residuals[static_cast<std::size_t>(2 * row)] = value.value - limit;
+    residuals[static_cast<std::size_t>(2 * row + 1)] = -limit - value.value;
+    if (jacobian != nullptr) {
+      terms::write_row(jacobian, 2 * row, 1.0, value);
+      terms::write_row(jacobian, 2 * row + 1, -1.0, value);
+    }
+    return;
+  }
   residuals[static_cast<std::size_t>(row)] = scale * sdk::penalty_bound_to_interval(value.value, limit, epsilon);
   if (jacobian != nullptr) {
     terms::write_row(jacobian, row, scale * terms::penalty_bound_to_interval_derivative(value.value, limit, epsilon),
@@ -110,7 +120,8 @@ TermSignature AccelerationTerm::signature() const {
           .window = part_ == AccelerationPart::kInterior ? 3 : 2,
           .residuals = variant_ == Variant::kHolonomic ? 3 : 2,
           .placement = placement,
-          .analytic_jacobian = true};
+          .analytic_jacobian = true,
+          .constraint_rows = 2 * (variant_ == Variant::kHolonomic ? 3 : 2)};
 }
 
 Status AccelerationTerm::prepare(const TermCycle& cycle) {
@@ -120,15 +131,25 @@ Status AccelerationTerm::prepare(const TermCycle& cycle) {
 }
 
 bool AccelerationTerm::evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const {
-  const bool ok = part_ == AccelerationPart::kInterior ? evaluate_interior(input, residuals, jacobian)
-                                                       : evaluate_boundary(input, residuals, jacobian);
+  const bool ok = part_ == AccelerationPart::kInterior ? evaluate_interior(input, residuals, jacobian, false)
+                                                       : evaluate_boundary(input, residuals, jacobian, false);
   if (!ok) return false;
   for (const double r : residuals)
     if (!std::isfinite(r)) return false;
   return true;
 }
 
-bool AccelerationTerm::evaluate_interior(const TermInput& input, std::span<double> residuals, double* jacobian) const {
+bool AccelerationTerm::evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const {
+  const bool ok = part_ == AccelerationPart::kInterior ? evaluate_interior(input, g, jacobian, true)
+                                                       : evaluate_boundary(input, g, jacobian, true);
+  if (!ok) return false;
+  for (const double v : g)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+bool AccelerationTerm::evaluate_interior(const TermInput& input, std::span<double> residuals, double* jacobian,
+                                         bool constraint) const {
   const Knot& k0 = input.robot[0];
   const Knot& k1 = input.robot[1];
   const Knot& k2 = input.robot[2];
@@ -136,23 +157,24 @@ bool AccelerationTerm::evaluate_interior(const TermInput& input, std::span<doubl
   const int theta_row = variant_ == Variant::kHolonomic ? 2 : 1;
   const WindowValue<3> alpha =
       rate_of_change(embed<3>(terms::turn_rate(k0, k1), 0), embed<3>(terms::turn_rate(k1, k2), 1), 2.0, time);
-  bound(alpha, acc_lim_theta_, epsilon_, sqrt_weight_theta_, theta_row, residuals, jacobian);
+  bound(alpha, acc_lim_theta_, epsilon_, sqrt_weight_theta_, theta_row, residuals, jacobian, constraint);
   if (variant_ == Variant::kDiffDrive) {
     const WindowValue<3> a = rate_of_change(embed<3>(terms::signed_speed(k0, k1, exact_arc_length_), 0),
                                             embed<3>(terms::signed_speed(k1, k2, exact_arc_length_), 1), 2.0, time);
-    bound(a, acc_lim_x_, epsilon_, sqrt_weight_x_, 0, residuals, jacobian);
+    bound(a, acc_lim_x_, epsilon_, sqrt_weight_x_, 0, residuals, jacobian, constraint);
   } else {
     const terms::BodyVelocity v1 = terms::body_velocity(k0, k1);
     const terms::BodyVelocity v2 = terms::body_velocity(k1, k2);
     bound(rate_of_change(embed<3>(v1.vx, 0), embed<3>(v2.vx, 1), 2.0, time), acc_lim_x_, epsilon_, sqrt_weight_x_, 0,
-          residuals, jacobian);
+          residuals, jacobian, constraint);
     bound(rate_of_change(embed<3>(v1.vy, 0), embed<3>(v2.vy, 1), 2.0, time), acc_lim_y_, epsilon_, sqrt_weight_y_, 1,
-          residuals, jacobian);
+          residuals, jacobian, constraint);
   }
   return true;
 }
 
-bool AccelerationTerm::evaluate_boundary(const TermInput& input, std::span<double> residuals, double* jacobian) const {
+bool AccelerationTerm::evaluate_boundary(const TermInput& input, std::span<double> residuals, double* jacobian,
+                                         bool constraint) const {
   const Knot& k0 = input.robot[0];
   const Knot& k1 = input.robot[1];
   const WindowValue<2> time = duration<2>(input.robot, 1);
@@ -164,14 +186,14 @@ bool AccelerationTerm::evaluate_boundary(const TermInput& input, std::span<doubl
   };
   const int theta_row = variant_ == Variant::kHolonomic ? 2 : 1;
   bound(quotient(terms::turn_rate(k0, k1), boundary_velocity_.omega), acc_lim_theta_, epsilon_, sqrt_weight_theta_,
-        theta_row, residuals, jacobian);
+        theta_row, residuals, jacobian, constraint);
   if (variant_ == Variant::kDiffDrive) {
     bound(quotient(terms::signed_speed(k0, k1, exact_arc_length_), boundary_velocity_.vx), acc_lim_x_, epsilon_,
-          sqrt_weight_x_, 0, residuals, jacobian);
+          sqrt_weight_x_, 0, residuals, jacobian, constraint);
   } else {
     const terms::BodyVelocity v = terms::body_velocity(k0, k1);
-    bound(quotient(v.vx, boundary_velocity_.vx), acc_lim_x_, epsilon_, sqrt_weight_x_, 0, residuals, jacobian);
-    bound(quotient(v.vy, boundary_velocity_.vy), acc_lim_y_, epsilon_, sqrt_weight_y_, 1, residuals, jacobian);
+    bound(quotient(v.vx, boundary_velocity_.vx), acc_lim_x_, epsilon_, sqrt_weight_x_, 0, residuals, jacobian, constraint);
+    bound(quotient(v.vy, boundary_velocity_.vy), acc_lim_y_, epsilon_, sqrt_weight_y_, 1, residuals, jacobian, constraint);
   }
   return true;
 }

@@ -45,6 +45,7 @@ class AccelerationTerm : public Term {
   [[nodiscard]] TermSignature signature() const override;
   Status prepare(const TermCycle& cycle) override;
   bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const override;
+  bool evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const override;
 
   [[nodiscard]] Variant variant() const { return variant_; }
   [[nodiscard]] AccelerationPart part() const { return part_; }
@@ -53,8 +54,9 @@ class AccelerationTerm : public Term {
   explicit AccelerationTerm(AccelerationPart part) : part_(part) {}
 
  private:
-  bool evaluate_interior(const TermInput& input, std::span<double> residuals, double* jacobian) const;
-  bool evaluate_boundary(const TermInput& input, std::span<double> residuals, double* jacobian) const;
+  // `constraint`: write the signed form (two rows per limit) instead of the penalties.
+  bool evaluate_interior(const TermInput& input, std::span<double> residuals, double* jacobian, bool constraint) const;
+  bool evaluate_boundary(const TermInput& input, std::span<double> residuals, double* jacobian, bool constraint) const;
 
   AccelerationPart part_;
   Variant variant_ = Variant::kDiffDrive;
