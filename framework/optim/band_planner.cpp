@@ -282,10 +282,10 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
                                             fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))));
     }
     problem_.commit();
-    result.final_cost = problem_.cost();  // measured the same way for every solver
     multiplier *= settings_.weight_adapt_factor;
     if (solved.status == SolveStatus::kDeadline) break;
   }
+  result.final_cost = problem_.cost();  // of the last bound problem, measured the same way for every solver
   // Hard limits (role: constraint) that the solver left violated make the plan unusable.
   const bool has_constraints = std::any_of(terms_.begin(), terms_.end(), [](const PlannerTerm& t) { return t.constraint; });
   if (has_constraints && !(result.last_solve.max_constraint_violation <= kConstraintTolerance)) {

@@ -76,12 +76,15 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   jac_cols_.clear();
   con_rows_.clear();
   con_cols_.clear();
+  jac_source_.clear();
+  con_source_.clear();
   for (Block& b : blocks_) {
     int& row = b.constraint ? num_constraints_ : num_residuals_;
     auto& rows = b.constraint ? con_rows_ : jac_rows_;
     auto& cols = b.constraint ? con_cols_ : jac_cols_;
     b.row = row;
     b.jac_offset = static_cast<int>(rows.size());
+    auto& source = b.constraint ? con_source_ : jac_source_;
     for (int r = 0; r < b.rows; ++r) {
       for (int k = 0; k < b.knots; ++k) {
         for (int c = 0; c < 4; ++c) {
@@ -89,6 +92,7 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
           if (v < 0) continue;
           rows.push_back(row + r);
           cols.push_back(v);
+          source.push_back(r * 4 * b.knots + 4 * k + c);  // where the entry sits in the term's Jacobian
         }
       }
     }
@@ -158,7 +162,10 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
   for (int k = 0; k < b.knots; ++k) {
     const int g = group_of(b.knot[k]);
     if (g >= 0) b.groups.push_back(g);
-    for (int c = 0; c < 4; ++c) b.var[4 * k + c] = var_index(b.knot[k], c);
+    for (int c = 0; c < 4; ++c) {
+      b.var[4 * k + c] = var_index(b.knot[k], c);
+      if (b.var[4 * k + c] >= 0) ++b.free_variables;
+    }
     b.stored[k] = &band(b.knot[k].band)[static_cast<std::size_t>(b.knot[k].index)];
   }
   if (b.groups.empty()) return;  // nothing to optimise in this window
@@ -276,12 +283,10 @@ bool BandProblem::fill_jacobian(int first, int last, std::span<double> values) {
     const Block& b = blocks_[static_cast<std::size_t>(i)];
     double* full = scratch_jac_.data();
     if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
-    int pos = b.jac_offset;
-    const int columns = 4 * b.knots;
-    for (int r = 0; r < b.rows; ++r)
-      for (int k = 0; k < b.knots; ++k)
-        for (int c = 0; c < 4; ++c)
-          if (b.var[4 * k + c] >= 0) values[static_cast<std::size_t>(pos++)] = full[r * columns + 4 * k + c];
+    const std::vector<int>& source = b.constraint ? con_source_ : jac_source_;
+    const int begin = b.jac_offset;
+    const int end = begin + b.rows * b.free_variables;
+    for (int e = begin; e < end; ++e) values[static_cast<std::size_t>(e)] = full[source[static_cast<std::size_t>(e)]];
   }
   return true;
 }

@@ -90,6 +90,7 @@ class BandProblem final : public ProblemView {
     int human = -1;
     std::vector<int> groups;     // group ids of the knots with variables, in knot order
     int jac_offset = 0;          // first entry of this block in the triplet arrays
+    int free_variables = 0;      // knot variables of the window that are free
   };
 
   Band& band(int b) { return b == 0 ? *robot_ : *humans_[static_cast<std::size_t>(b - 1)].knots; }
@@ -116,6 +117,7 @@ class BandProblem final : public ProblemView {
   int residual_blocks_ = 0;
   std::vector<double> x_, saved_;
   std::vector<int> jac_rows_, jac_cols_, con_rows_, con_cols_;
+  std::vector<int> jac_source_, con_source_;  // per triplet: index in the term's own Jacobian block
   int num_residuals_ = 0;
   int num_constraints_ = 0;
   std::uint64_t version_ = 0;
