@@ -24,7 +24,7 @@ void GaussNewtonHessian::build(int num_variables, std::span<const int> rows, std
   struct Keyed {
     long long key = 0;
     Product product;
-    bool placeholder = false;  // an `extra` entry: structure only
+    bool structure_only = false;  // an `extra` entry: structure only
   };
   std::vector<Keyed> keyed;
   const auto key_of = [&](int i, int j) { return static_cast<long long>(i) * num_variables + j; };
@@ -54,7 +54,7 @@ void GaussNewtonHessian::build(int num_variables, std::span<const int> rows, std
       rows_.push_back(static_cast<int>(keyed[k].key / num_variables));
       cols_.push_back(static_cast<int>(keyed[k].key % num_variables));
     }
-    if (keyed[k].placeholder) continue;
+    if (keyed[k].structure_only) continue;
     Product product = keyed[k].product;
     product.entry = static_cast<int>(rows_.size()) - 1;
     products_.push_back(product);

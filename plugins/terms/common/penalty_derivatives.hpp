@@ -6,6 +6,11 @@
 // SDK header does not provide), so value and derivative always describe the same branch.
 #pragma once
 
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "hanav/status.hpp"
 #include "hanav/term.hpp"
 
 namespace hanav::plugins::terms {
@@ -37,5 +42,19 @@ inline double penalty_bound_from_above_derivative(double v, double a, double eps
 // term.hpp allows 1..hanav::kMaxTermResiduals (16) residuals per window; terms with a variable number of parts (obstacles,
 // humans) size their slots against this.
 inline constexpr int kMaxTermResiduals = hanav::kMaxTermResiduals;
+
+// Configuration check shared by the clearance terms (obstacle, dynamic_obstacle): a usable robot
+// radius, and `max_slots` obstacles per knot (two residuals each when inflated) fitting one window.
+inline Status check_clearance_setup(std::string_view instance, double robot_radius, int max_slots, bool inflated,
+                                    const char* slots_key, const char* per_what) {
+  if (!std::isfinite(robot_radius) || robot_radius < 0.0) {
+    return Status::invalid(std::string(instance) + ": the robot's footprint_radius must be a finite number >= 0");
+  }
+  if (max_slots < 1 || max_slots * (inflated ? 2 : 1) > kMaxTermResiduals) {
+    return Status::invalid(std::string(instance) + ": " + slots_key + " must be 1..8 (two residuals per " + per_what +
+                           " with inflation, at most 16 per window)");
+  }
+  return Status::ok();
+}
 
 }  // namespace hanav::plugins::terms

@@ -39,16 +39,8 @@ Status DynamicObstacleTerm::configure(const Params& params, PluginHost& host) {
   max_obstacles_ = static_cast<int>(params.integer("max_obstacles"));
   robot_radius_ = host.robot().footprint_radius;
   inflated_ = inflation_dist_ > min_obstacle_dist_;
-  const std::string name(host.instance_name());
-  if (!std::isfinite(robot_radius_) || robot_radius_ < 0.0) {
-    return Status::invalid(name + ": the robot's footprint_radius must be a finite number >= 0");
-  }
-  if (max_obstacles_ < 1 || max_obstacles_ * (inflated_ ? 2 : 1) > terms::kMaxTermResiduals) {
-    return Status::invalid(name +
-                           ": max_obstacles must be 1..8 (two residuals per human with inflation, at most 16 "
-                           "per window)");
-  }
-  return Status::ok();
+  return terms::check_clearance_setup(host.instance_name(), robot_radius_, max_obstacles_, inflated_,
+                                      "max_obstacles", "human");
 }
 
 TermSignature DynamicObstacleTerm::signature() const {

@@ -61,16 +61,8 @@ Status ObstacleTerm::configure(const Params& params, PluginHost& host) {
   max_per_knot_ = static_cast<int>(params.integer("max_obstacles_per_knot"));
   robot_radius_ = host.robot().footprint_radius;
   inflated_ = inflation_dist_ > min_obstacle_dist_;
-  const std::string name(host.instance_name());
-  if (!std::isfinite(robot_radius_) || robot_radius_ < 0.0) {
-    return Status::invalid(name + ": the robot's footprint_radius must be a finite number >= 0");
-  }
-  if (max_per_knot_ < 1 || max_per_knot_ * (inflated_ ? 2 : 1) > terms::kMaxTermResiduals) {
-    return Status::invalid(name +
-                           ": max_obstacles_per_knot must be 1..8 (two residuals per obstacle with inflation, "
-                           "at most 16 per window)");
-  }
-  return Status::ok();
+  return terms::check_clearance_setup(host.instance_name(), robot_radius_, max_per_knot_, inflated_,
+                                      "max_obstacles_per_knot", "obstacle");
 }
 
 TermSignature ObstacleTerm::signature() const {
