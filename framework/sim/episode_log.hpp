@@ -1,0 +1,89 @@
+// What one simulated episode leaves behind: the run log every metric is computed from
+// (../shared/spec/metrics.md), written by the simulator, read by framework/eval.
+//
+// Sampled every simulation step (`sim_dt`). Human samples are stored flat (one vector for the
+// whole run, each step pointing at its slice) so that a 10-minute crowd run stays small.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hanav/status.hpp"
+#include "hanav/types.hpp"
+#include "hanav/world.hpp"
+
+namespace hanav::framework::sim {
+
+struct HumanSample {
+  int id = 0;
+  double x = 0.0;
+  double y = 0.0;
+  double vx = 0.0;  // map frame, m/s
+  double vy = 0.0;
+  double theta = 0.0;
+  double radius = 0.3;
+};
+
+struct StepSample {
+  double t = 0.0;                 // s of simulated time
+  Pose2D robot;                   // map frame
+  Twist2D robot_velocity;         // body frame, as the base moves
+  Twist2D command;                // last command sent to the base
+  PlanningMode mode = PlanningMode::kSingleBand;
+  std::uint32_t human_begin = 0;  // humans[human_begin, human_begin + human_count) are present at t
+  std::uint32_t human_count = 0;
+};
+
+// One planning cycle (the planner runs at the pipeline's rate_hz, not every step).
+struct CycleSample {
+  double t = 0.0;
+  double cycle_ms = 0.0;          // wall time of the whole cycle
+  int solver_iterations = 0;
+  StatusCode status = StatusCode::kOk;
+  PlanningMode mode = PlanningMode::kSingleBand;
+};
+
+// A contact event starts (metrics.md `collisions`): the robot footprint began to overlap a human
+// disc (`object` = the human's id) or an occupied map cell (`object` = 0), checked on the segment
+// swept between two steps.
+struct ContactEvent {
+  double t = 0.0;
+  int object = 0;
+};
+
+struct HumanOutcome {
+  int id = 0;
+  bool has_goal = false;
+  double start_time = 0.0;
+  double reached_time = std::numeric_limits<double>::quiet_NaN();  // NaN: never reached its goal
+};
+
+enum class EpisodeEnd : std::uint8_t { kGoalReached, kTimeout, kPlannerFault, kSimulatorFault };
+const char* to_string(EpisodeEnd end);
+
+struct EpisodeLog {
+  std::string scenario;
+  std::string pipeline;
+  std::uint64_t seed = 0;
+  double sim_dt = 0.05;
+  double timeout = 0.0;
+  double robot_radius = 0.3;        // circumscribed, m
+  Pose2D start;
+  Pose2D goal;                      // the final goal (after every goal change)
+  double xy_goal_tolerance = 0.2;
+  double yaw_goal_tolerance = 0.1;
+  double reference_length = 0.0;    // global-plan length at the start (straight line if none), m
+  bool robot_present = true;        // false for the "without the robot" run of human_delay
+  EpisodeEnd end = EpisodeEnd::kTimeout;
+  double end_time = 0.0;
+  std::string end_reason;           // one line
+  std::vector<StepSample> steps;
+  std::vector<HumanSample> humans;
+  std::vector<CycleSample> cycles;
+  std::vector<ContactEvent> contacts;
+  std::vector<HumanOutcome> human_outcomes;
+};
+
+}  // namespace hanav::framework::sim
