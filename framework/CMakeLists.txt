@@ -27,6 +27,13 @@ target_compile_definitions(hanav_framework PRIVATE
   HANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   HANAV_INSTALL_CONFIG_RELATIVE="${CMAKE_INSTALL_DATADIR}/hanav/configs")
 
+# Scenario files, simulator, evaluation: each its own library (framework/<part>/CMakeLists.txt).
+foreach(part scenario sim eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
 add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp)
 target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS hanav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

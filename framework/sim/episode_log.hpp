@@ -61,7 +61,15 @@ struct HumanOutcome {
 };
 
 enum class EpisodeEnd : std::uint8_t { kGoalReached, kTimeout, kPlannerFault, kSimulatorFault };
-const char* to_string(EpisodeEnd end);
+constexpr const char* to_string(EpisodeEnd end) {
+  switch (end) {
+    case EpisodeEnd::kGoalReached: return "goal_reached";
+    case EpisodeEnd::kTimeout: return "timeout";
+    case EpisodeEnd::kPlannerFault: return "planner_fault";
+    case EpisodeEnd::kSimulatorFault: return "simulator_fault";
+  }
+  return "unknown";
+}
 
 struct EpisodeLog {
   std::string scenario;
