@@ -16,6 +16,7 @@ add_library(hanav_framework STATIC
   bench/bench_problems.cpp
   bench/bench_runner.cpp
   pipeline/pipeline.cpp
+  pipeline/runner.cpp
   render/png.cpp
   render/map_svg.cpp)
 target_include_directories(hanav_framework PUBLIC ${PROJECT_SOURCE_DIR})
@@ -36,5 +37,7 @@ endforeach()
 
 add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp)
 target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(hanav PRIVATE Threads::Threads)
 install(TARGETS hanav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hanav/configs)

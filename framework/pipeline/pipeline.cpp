@@ -86,14 +86,19 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
         p->band_planners_[id] = std::move(planner);
         break;
       }
+      case NodeKind::kDriver: {
+        PluginPtr<Driver> driver;
+        if (Status s = create_configured(registry, as_use, p->spec_.robot, p->hosts_, driver); !s) return s;
+        p->drivers_[id] = std::move(driver);
+        break;
+      }
       case NodeKind::kPredictors:
       case NodeKind::kModePolicy:
         return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the human-aware planning issues; "
                                                    "this build can validate them but not run them", id, to_string(node.kind)));
-      case NodeKind::kDriver:
       case NodeKind::kSource:
-        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the simulator (issue #4); this build "
-                                                   "can validate them but not run them", id, to_string(node.kind)));
+        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the DDS work (a later issue); this "
+                                                   "build can validate them but not run them", id, to_string(node.kind)));
     }
   }
   out = std::move(p);
@@ -113,6 +118,11 @@ optim::BandPlanner* Pipeline::band_planner(const std::string& node_id) {
 GlobalPlanner* Pipeline::global_planner(const std::string& node_id) {
   const auto it = planners_.find(node_id);
   return it == planners_.end() ? nullptr : it->second.get();
+}
+
+Driver* Pipeline::driver(const std::string& node_id) {
+  const auto it = drivers_.find(node_id);
+  return it == drivers_.end() ? nullptr : it->second.get();
 }
 
 std::string Pipeline::first_node(NodeKind kind) const {

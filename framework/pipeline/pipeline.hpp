@@ -1,8 +1,8 @@
 // A pipeline built from a validated PipelineSpec: plugin instances created and configured.
 //
-// This host builds costmap, global_planner, band_planner and sink nodes. predictors and
-// mode_policy nodes arrive with the human-aware issues, driver and source with the simulator;
-// building a pipeline that contains one fails with kNotImplemented naming the node.
+// This host builds costmap, global_planner, band_planner, driver and sink nodes. predictors and
+// mode_policy nodes arrive with the human-aware issues, source nodes with the DDS work; building a
+// pipeline that contains one fails with kNotImplemented naming the node.
 #pragma once
 
 #include <map>
@@ -15,6 +15,7 @@
 #include "framework/optim/band_planner.hpp"
 #include "framework/pipeline/plugin_host_impl.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
+#include "hanav/driver.hpp"
 #include "hanav/global_planner.hpp"
 #include "hanav/sink.hpp"
 
@@ -29,6 +30,7 @@ class Pipeline {
   LayeredCostmap* costmap(const std::string& node_id);
   GlobalPlanner* global_planner(const std::string& node_id);
   optim::BandPlanner* band_planner(const std::string& node_id);
+  Driver* driver(const std::string& node_id);
   // The first node of a kind in topological order, or empty.
   [[nodiscard]] std::string first_node(NodeKind kind) const;
   // Every sink, in topological order.
@@ -41,6 +43,7 @@ class Pipeline {
   std::map<std::string, std::unique_ptr<LayeredCostmap>> costmaps_;
   std::map<std::string, PluginPtr<GlobalPlanner>> planners_;
   std::map<std::string, PluginPtr<Sink>> sinks_;
+  std::map<std::string, PluginPtr<Driver>> drivers_;
   std::map<std::string, std::unique_ptr<optim::BandPlanner>> band_planners_;
 };
 

@@ -1,0 +1,119 @@
+#include "framework/pipeline/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "framework/plugin_host/guard.hpp"
+
+namespace hanav::framework {
+
+Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::unique_ptr<PipelineRunner>& out) {
+  std::unique_ptr<PipelineRunner> r(new PipelineRunner(pipeline, settings));
+  const PipelineSpec& spec = pipeline.spec();
+  const std::string band_id = pipeline.first_node(NodeKind::kBandPlanner);
+  if (band_id.empty()) return Status::invalid(fmt::format("{}: the pipeline has no band_planner node to drive the robot", spec.file.string()));
+  r->band_planner_ = pipeline.band_planner(band_id);
+  const NodeSpec& band = *spec.node(band_id);
+  std::string planner_id;
+  if (auto it = band.inputs.find("path"); it != band.inputs.end()) planner_id = it->second;
+  if (planner_id.empty()) planner_id = pipeline.first_node(NodeKind::kGlobalPlanner);
+  if (planner_id.empty()) {
+    return Status::invalid(fmt::format("{}: the pipeline has no global_planner node (the band planner needs a path)", spec.file.string()));
+  }
+  r->global_planner_ = pipeline.global_planner(planner_id);
+  r->global_costmap_ = pipeline.costmap(spec.node(planner_id)->inputs.at("costmap"));
+  if (auto it = band.inputs.find("costmap"); it != band.inputs.end()) r->local_costmap_ = pipeline.costmap(it->second);
+  for (const std::string& id : spec.order)
+    if (LayeredCostmap* c = pipeline.costmap(id)) r->costmaps_.push_back(c);
+  r->sinks_ = pipeline.sinks();
+  out = std::move(r);
+  return Status::ok();
+}
+
+void PipelineRunner::set_goal(const Pose2D& goal) {
+  goal_ = goal;
+  need_plan_ = true;
+}
+
+const Costmap* PipelineRunner::global_costmap() const {
+  return global_costmap_ != nullptr ? &global_costmap_->costmap() : nullptr;
+}
+
+Status PipelineRunner::update_costmaps(const WorldSnapshot& world) {
+  for (LayeredCostmap* c : costmaps_)
+    if (Status s = c->update(world); !s) return s;
+  return Status::ok();
+}
+
+Status PipelineRunner::plan_global(const WorldSnapshot& world) {
+  PlanStatistics stats;
+  Path path;
+  const Status s = guarded("global_planner",
+                           [&] { return global_planner_->plan(global_costmap_->costmap(), world.robot.pose, *goal_, path, &stats); });
+  if (!s) return s;
+  if (path.size() < 2) return Status::no_solution("the global planner returned fewer than two poses");
+  global_path_ = std::move(path);
+  global_length_ = stats.length_m;
+  last_plan_time_ = world.time;
+  need_plan_ = false;
+  return Status::ok();
+}
+
+CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CycleResult result;
+  const auto finish = [&](Status status) {
+    result.status = std::move(status);
+    if (!result.status) result.command = Twist2D{};
+    result.cycle_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    CycleOutput out;
+    out.time = world.time;
+    out.robot = world.robot;
+    out.command = result.command;
+    out.status = result.status;
+    out.mode = result.mode;
+    out.global_path = global_path_.empty() ? nullptr : &global_path_;
+    out.robot_trajectory = trajectory_.empty() ? nullptr : &trajectory_;
+    out.humans = world.humans;
+    out.solve_time_ms = result.cycle_ms;
+    for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
+    return result;
+  };
+  if (!goal_) return finish(Status::invalid("no goal set"));
+  if (Status s = update_costmaps(world); !s) return finish(s);
+  if (need_plan_ || world.time - last_plan_time_ >= settings_.replan_period) {
+    if (Status s = plan_global(world); !s) {
+      need_plan_ = true;
+      trajectory_.clear();
+      return finish(Status(s.code(), "global planner: " + s.message()));
+    }
+  }
+  optim::PlanRequest request;
+  request.robot = world.robot;
+  request.goal = *goal_;
+  request.global_path = &global_path_;
+  request.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;
+  request.world = &world;
+  optim::PlanResult plan = band_planner_->plan(request);
+  result.solver_iterations = plan.solver_iterations;
+  result.goal_reached = plan.goal_reached;
+  trajectory_ = std::move(plan.trajectory);
+  if (!plan.status) {
+    need_plan_ = true;  // the band was dropped; a fresh global path helps when the way changed
+    return finish(Status(plan.status.code(), "band planner: " + plan.status.message()));
+  }
+  result.command = plan.command;
+  return finish(Status::ok());
+}
+
+Status PipelineRunner::flush_sinks() {
+  Status first = Status::ok();
+  for (auto& [id, sink] : sinks_) {
+    Status s = guarded(id, [&] { return sink->flush(); });
+    if (!s && first) first = Status(s.code(), fmt::format("sink '{}': {}", id, s.message()));
+  }
+  return first;
+}
+
+}  // namespace hanav::framework

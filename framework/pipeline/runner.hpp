@@ -1,0 +1,71 @@
+// One control cycle of a built pipeline (ARCHITECTURE.md §6), independent of where time comes from:
+// the simulator calls it at the pipeline's rate on simulated time, `hanav live` will call it on the
+// wall clock.
+//
+// A cycle: update every costmap node; plan a global path on the global planner node when there is a
+// new goal, when the last one is older than `replan_period`, or after the local planner failed;
+// run the band planner node on the local costmap; hand the output to every sink. Any failure gives
+// a zero command and a status in the result; nothing throws.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/pipeline/pipeline.hpp"
+#include "hanav/world.hpp"
+
+namespace hanav::framework {
+
+struct RunnerSettings {
+  double replan_period = 2.0;  // s between global re-plans while the goal is unchanged
+};
+
+struct CycleResult {
+  Twist2D command;                       // zero unless status is ok
+  Status status;
+  PlanningMode mode = PlanningMode::kSingleBand;
+  bool goal_reached = false;
+  int solver_iterations = 0;
+  double cycle_ms = 0.0;                 // wall time of the whole cycle
+};
+
+class PipelineRunner {
+ public:
+  // Finds the nodes a cycle needs: the band planner, its costmap and path inputs, the global
+  // planner's costmap, the sinks. A pipeline without a band planner or a global planner is refused.
+  static Status create(Pipeline& pipeline, RunnerSettings settings, std::unique_ptr<PipelineRunner>& out);
+
+  void set_goal(const Pose2D& goal);
+  CycleResult cycle(const WorldSnapshot& world);
+  Status flush_sinks();
+
+  [[nodiscard]] const Path& global_path() const { return global_path_; }
+  [[nodiscard]] double global_path_length() const { return global_length_; }
+  [[nodiscard]] const TimedPath& trajectory() const { return trajectory_; }
+  [[nodiscard]] const Costmap* global_costmap() const;
+  [[nodiscard]] const optim::BandPlanner& band_planner() const { return *band_planner_; }
+
+ private:
+  PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
+  Status update_costmaps(const WorldSnapshot& world);
+  Status plan_global(const WorldSnapshot& world);
+
+  Pipeline& pipeline_;
+  RunnerSettings settings_;
+  std::vector<LayeredCostmap*> costmaps_;  // every costmap node, topological order
+  std::vector<bool> costmap_ready_;
+  LayeredCostmap* global_costmap_ = nullptr;
+  LayeredCostmap* local_costmap_ = nullptr;
+  GlobalPlanner* global_planner_ = nullptr;
+  optim::BandPlanner* band_planner_ = nullptr;
+  std::vector<std::pair<std::string, Sink*>> sinks_;
+  std::optional<Pose2D> goal_;
+  bool need_plan_ = true;
+  double last_plan_time_ = -1e300;
+  Path global_path_;
+  double global_length_ = 0.0;
+  TimedPath trajectory_;
+};
+
+}  // namespace hanav::framework
