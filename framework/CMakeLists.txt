@@ -35,8 +35,13 @@ foreach(part scenario sim eval)
   endif()
 endforeach()
 
-add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp)
-target_link_libraries(hanav PRIVATE hanav_framework CLI11::CLI11 nlohmann_json::nlohmann_json)
+# What `hanav run` and `hanav eval` share (also used by tests/unit/episode_test).
+add_library(hanav_runs STATIC app/scenario_runs.cpp)
+target_link_libraries(hanav_runs PUBLIC hanav_sim hanav_eval hanav_scenario hanav_framework)
+
+add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp
+  app/cmd_run.cpp app/cmd_eval.cpp)
+target_link_libraries(hanav PRIVATE hanav_runs hanav_framework hanav_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(hanav PRIVATE Threads::Threads)
 install(TARGETS hanav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

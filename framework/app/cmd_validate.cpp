@@ -5,6 +5,7 @@
 #include "framework/app/commands.hpp"
 #include "framework/config/pipeline.hpp"
 #include "framework/core/log.hpp"
+#include "framework/scenario/scenario.hpp"
 
 namespace hanav::framework::app {
 
@@ -27,21 +28,19 @@ int run_validate(const GlobalOptions& options, const std::vector<std::string>& f
   const bool plugins_ok = load_plugins(options, registry);
   Diagnostics diagnostics;
   const std::vector<Override> overrides = parse_overrides(sets, diagnostics);
-  bool not_supported = false;
   nlohmann::json report = nlohmann::json::array();
   for (const std::string& path : files) {
     Diagnostics file_diagnostics;
     auto file = load_yaml_file(path, file_diagnostics);
     if (file) {
       apply_overrides(*file, overrides, file_diagnostics);
-      if (file->root["hanav_scenario"]) {
-        file_diagnostics.add({path, 1, 1}, "hanav_scenario",
-                             "scenario files are validated by the simulator, which arrives with issue #4; this build "
-                             "checks pipeline files only");
-        not_supported = true;
+      if (!file_diagnostics.empty()) {
+        // The overrides did not apply: validating the file as it stands would report the wrong thing.
+      } else if (scenario::is_scenario_file(file->root)) {
+        scenario::validate_scenario(*file, registry, file_diagnostics);
       } else if (!file->root["hanav_pipeline"]) {
         file_diagnostics.add({path, 1, 1}, "", "not a hanav file: expected `hanav_pipeline: 1` (or `hanav_scenario: 1`)");
-      } else if (file_diagnostics.empty()) {
+      } else {
         validate_pipeline(*file, registry, file_diagnostics);
       }
     }
@@ -58,7 +57,7 @@ int run_validate(const GlobalOptions& options, const std::vector<std::string>& f
   if (json) fmt::print("{}\n", report.dump(2));
   if (!diagnostics.empty()) {
     fmt::print(stderr, "{} problem{} found\n", diagnostics.size(), diagnostics.size() == 1 ? "" : "s");
-    return not_supported ? 2 : 1;
+    return 1;
   }
   return plugins_ok ? 0 : 1;
 }

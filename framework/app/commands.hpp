@@ -2,6 +2,7 @@
 // 0 success, 1 the input has problems (listed on standard error), 2 bad usage or not available yet.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,27 @@ struct BenchCommandOptions {
   bool json = false;
 };
 int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench);
+
+struct RunCommandOptions {
+  std::string scenario;
+  std::string pipeline;               // empty: the scenario's run.pipeline
+  std::optional<long> seed;           // empty: the scenario's run.seed
+  std::string out;                    // empty: no files
+  std::vector<std::string> sets;      // pipeline.<key>=v for the pipeline, others for the scenario
+  bool json = false;
+};
+int run_run(const GlobalOptions& options, const RunCommandOptions& run);
+
+struct EvalCommandOptions {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> pipelines;  // empty: each scenario's run.pipeline
+  int repetitions = 10;
+  std::string out = "eval";
+  int jobs = 0;                        // 0: one per core
+  std::vector<std::string> sets;
+  bool json = false;
+};
+int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval);
 
 // Sub-commands whose machinery arrives with a later issue: an honest error, exit 2.
 int run_not_yet(const std::string& command, const std::string& arrives_with);

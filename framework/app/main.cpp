@@ -45,6 +45,27 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cycle", "converged"}));
   bench_cmd->add_flag("--json", bench.json, "records as one JSON document on standard output");
 
+  hanav::framework::app::RunCommandOptions run;
+  long run_seed = 0;
+  auto* run_cmd = app.add_subcommand("run", "one simulated episode of a scenario; exit 0 when its expectations hold");
+  run_cmd->add_option("scenario", run.scenario, "scenario file (hanav_scenario: 1)")->required();
+  run_cmd->add_option("--pipeline", run.pipeline, "pipeline file (default: the scenario's run.pipeline)");
+  auto* seed_opt = run_cmd->add_option("--seed", run_seed, "seed (default: the scenario's run.seed)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--out", run.out, "write the log, metrics and plots into this folder");
+  run_cmd->add_option("--set", run.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
+  run_cmd->add_flag("--json", run.json, "metrics as one JSON document on standard output");
+
+  hanav::framework::app::EvalCommandOptions evaluation;
+  auto* eval_cmd = app.add_subcommand("eval", "scenarios x pipelines x repetitions: tables, plots, report.html");
+  eval_cmd->add_option("scenarios", evaluation.scenarios, "scenario files")->required();
+  eval_cmd->add_option("--pipeline", evaluation.pipelines, "pipeline file (repeatable; default: each scenario's run.pipeline)");
+  eval_cmd->add_option("--repetitions", evaluation.repetitions, "runs per scenario and pipeline, seeds seed..seed+N-1")
+      ->check(CLI::Range(1, 100000));
+  eval_cmd->add_option("--out", evaluation.out, "output folder (default: eval)");
+  eval_cmd->add_option("--jobs", evaluation.jobs, "parallel runs (default: one per core)")->check(CLI::Range(1, 256));
+  eval_cmd->add_option("--set", evaluation.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
+  eval_cmd->add_flag("--json", evaluation.json, "summary.json on standard output");
+
   // Later issues: the commands exist now and say honestly what they wait for.
   std::vector<std::string> rest;
   struct Pending {
@@ -53,8 +74,6 @@ int main(int argc, char** argv) {
     const char* arrives_with;
   };
   const Pending pending[] = {
-      {"run", "one simulated episode of a scenario", "the simulator (issue #4)"},
-      {"eval", "repeated runs, metrics table, plots, report", "the simulator (issue #4)"},
       {"live", "real-time operation with DDS sources and a driver", "the DDS and driver work (a later issue)"},
   };
   std::vector<CLI::App*> pending_cmds;
@@ -78,6 +97,11 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return hanav::framework::app::run_validate(global, files, sets, json);
   if (plan_cmd->parsed()) return hanav::framework::app::run_plan(global, plan);
   if (bench_cmd->parsed()) return hanav::framework::app::run_bench(global, bench);
+  if (run_cmd->parsed()) {
+    if (seed_opt->count() > 0) run.seed = run_seed;
+    return hanav::framework::app::run_run(global, run);
+  }
+  if (eval_cmd->parsed()) return hanav::framework::app::run_eval(global, evaluation);
   for (std::size_t i = 0; i < pending_cmds.size(); ++i) {
     if (pending_cmds[i]->parsed()) return hanav::framework::app::run_not_yet(pending[i].name, pending[i].arrives_with);
   }

@@ -519,11 +519,8 @@ std::optional<PipelineSpec> validate_pipeline(const YamlFile& file, const Plugin
 
 std::optional<PipelineSpec> load_pipeline(const std::filesystem::path& path, const std::vector<Override>& overrides,
                                           const PluginRegistry& registry, Diagnostics& diagnostics) {
-  auto file = load_yaml_file(path, diagnostics);
+  auto file = load_yaml_with_overrides(path, overrides, diagnostics);
   if (!file) return std::nullopt;
-  const std::size_t before = diagnostics.size();
-  apply_overrides(*file, overrides, diagnostics);
-  if (diagnostics.size() != before) return std::nullopt;
   return validate_pipeline(*file, registry, diagnostics);
 }
 

@@ -125,4 +125,14 @@ const char* yaml_type_name(const YAML::Node& node) {
   return "unknown";
 }
 
+std::optional<YamlFile> load_yaml_with_overrides(const std::filesystem::path& path, const std::vector<Override>& overrides,
+                                                 Diagnostics& diagnostics) {
+  auto file = load_yaml_file(path, diagnostics);
+  if (!file) return std::nullopt;
+  const std::size_t before = diagnostics.size();
+  apply_overrides(*file, overrides, diagnostics);
+  if (diagnostics.size() != before) return std::nullopt;
+  return file;
+}
+
 }  // namespace hanav::framework

@@ -37,6 +37,10 @@ bool parse_override(const std::string& text, Override& out, Diagnostics& diagnos
 // indexing past the end of a list or into a scalar is an error naming the override.
 void apply_overrides(YamlFile& file, const std::vector<Override>& overrides, Diagnostics& diagnostics);
 
+// load_yaml_file then apply_overrides; nullopt when either added a problem.
+std::optional<YamlFile> load_yaml_with_overrides(const std::filesystem::path& path, const std::vector<Override>& overrides,
+                                                 Diagnostics& diagnostics);
+
 // "map", "sequence", "scalar", "null" for messages.
 const char* yaml_type_name(const YAML::Node& node);
 

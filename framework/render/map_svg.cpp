@@ -8,8 +8,7 @@
 
 namespace hanav::framework::render {
 
-std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& paths, const std::vector<SvgMarker>& markers,
-                        const std::string& title) {
+std::string costmap_png_data_uri(const Costmap& costmap) {
   const unsigned w = costmap.size_x();
   const unsigned h = costmap.size_y();
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
@@ -33,6 +32,13 @@ std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& path
       px[2] = b;
     }
   }
+  return "data:image/png;base64," + base64(encode_png(rgb, w, h, 3));
+}
+
+std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& paths, const std::vector<SvgMarker>& markers,
+                        const std::string& title) {
+  const unsigned w = costmap.size_x();
+  const unsigned h = costmap.size_y();
   const GridGeometry& geo = costmap.geometry();
   const double width_m = w * geo.resolution;
   const double height_m = h * geo.resolution;
@@ -43,9 +49,9 @@ std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& path
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.1f} {:.1f}\">\n"
       "<title>{}</title>\n"
       "<image x=\"0\" y=\"0\" width=\"{:.1f}\" height=\"{:.1f}\" preserveAspectRatio=\"none\" "
-      "style=\"image-rendering:pixelated\" href=\"data:image/png;base64,{}\"/>\n",
+      "style=\"image-rendering:pixelated\" href=\"{}\"/>\n",
       width_m * scale, height_m * scale + 24, width_m * scale, height_m * scale + 24, title, width_m * scale,
-      height_m * scale, base64(encode_png(rgb, w, h, 3)));
+      height_m * scale, costmap_png_data_uri(costmap));
   for (const SvgPath& p : paths) {
     std::string points;
     for (const Pose2D& pose : p.poses) points += fmt::format("{:.1f},{:.1f} ", sx(pose.x), sy(pose.y));

@@ -21,6 +21,10 @@ struct SvgMarker {
   std::string label;
 };
 
+// The costmap as a PNG data URI ("data:image/png;base64,..."), image row 0 = the largest y, colours
+// as below; for SVGs that draw their own overlays on the map.
+std::string costmap_png_data_uri(const Costmap& costmap);
+
 // The costmap is embedded as a PNG (free white, lethal black, inflated costs shaded blue, unknown
 // grey); paths as polylines; markers as circles with a heading tick.
 std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& paths, const std::vector<SvgMarker>& markers,

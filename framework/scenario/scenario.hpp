@@ -15,6 +15,7 @@
 
 #include "framework/config/yaml_file.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
+#include "hanav/costmap.hpp"
 #include "hanav/human_model.hpp"
 #include "hanav/params.hpp"
 #include "hanav/types.hpp"
@@ -140,8 +141,28 @@ struct Scenario {
 std::optional<Scenario> load_scenario(const std::filesystem::path& path, const std::vector<Override>& overrides,
                                       const PluginRegistry& registry, Diagnostics& diagnostics);
 
+// The same, on an already parsed (and overridden) file: what `hanav validate` calls.
+std::optional<Scenario> validate_scenario(const YamlFile& file, const PluginRegistry& registry,
+                                          Diagnostics& diagnostics);
+
 // True when `root` has the `hanav_scenario` key (for `hanav validate`, which accepts both kinds).
 bool is_scenario_file(const YAML::Node& root);
+
+// The world as a grid of Nav2 costs (0 free, 254 lethal; 255 unknown only from a map file's
+// unknown pixels): the map_server file through sdk::load_map, or the rasterised `geometry:`. A
+// geometry grid covers `bounds` plus a one-cell wall ring outside them (so the free floor is exactly
+// `bounds`); a cell is lethal when its centre lies outside the bounds or inside a wall (within
+// thickness / 2 of its segment: round ends), a box or a circle (boundaries included).
+Status world_costmap(const World& world, Costmap& out);
+
+// Writes `grid` as a map_server pair: `yaml_path` and, beside it, `<stem>.pgm`. A grid of 0 / 254 /
+// 255 only is written `mode: trinary` (Nav2-compatible); any other cost makes it `mode: raw` (the
+// pixel is the cost), so sdk::load_map and the static_map layer read back exactly `grid`.
+Status write_map_files(const Costmap& grid, const std::filesystem::path& yaml_path);
+
+// True when a disc of `radius` centred at (x, y) covers the centre of a lethal cell (the loader's
+// "start inside a wall" rule; crowd placement uses it too). Cells outside the grid do not count.
+bool disc_hits_lethal(const Costmap& grid, double x, double y, double radius);
 
 // The humans of one repetition: the listed ones, then the crowd (drawn from `seed`), then the
 // replayed ones (from the file), with ids that do not clash with the listed ones.

@@ -148,7 +148,7 @@ nodes:
 }
 
 TEST(Cli, CommandsOfLaterIssuesSayHonestlyTheyAreNotThereYet) {
-  for (const char* cmd : {"run x.yaml", "eval x.yaml", "live p.yaml"}) {
+  for (const char* cmd : {"live p.yaml"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.exit_code, 2) << cmd;
     EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;

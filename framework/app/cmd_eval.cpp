@@ -1,0 +1,164 @@
+// `hanav eval SCENARIO... [--pipeline P]... [--repetitions N] [--out DIR] [--jobs N] [--set k=v]... [--json]`:
+// scenarios × pipelines × repetitions (seed + k), in parallel over the cores; summary.md/csv/json,
+// per-run files and plots, report.html. --json prints summary.json to standard output.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "framework/app/commands.hpp"
+#include "framework/app/scenario_runs.hpp"
+#include "framework/core/log.hpp"
+#include "framework/eval/report.hpp"
+#include "framework/eval/summary.hpp"
+
+namespace hanav::framework::app {
+namespace {
+
+struct Job {
+  std::size_t scenario = 0;
+  std::size_t pipeline = 0;  // index into the scenario's pipelines
+  std::uint64_t seed = 0;
+};
+
+struct Result {
+  bool done = false;
+  Status status;
+  eval::RunRecord record;
+  std::string end_reason;
+  std::vector<eval::ExpectationResult> expectations;
+};
+
+class Progress {
+ public:
+  Progress(std::size_t total) : total_(total), tty_(::isatty(2) != 0) {}
+  void tick() {
+    const std::size_t done = ++done_;
+    if (!tty_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * done / total_);
+    fmt::print(stderr, "\r[{}{}] {}/{} runs", std::string(filled, '#'), std::string(kWidth - filled, ' '), done, total_);
+    if (done == total_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+};
+
+Status write_file(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  return out ? Status::ok() : Status::invalid(fmt::format("{}: cannot write the file", file.string()));
+}
+
+std::string run_folder(const std::string& scenario, const std::string& pipeline, std::uint64_t seed) {
+  return fmt::format("runs/{}/{}/seed_{}", scenario, pipeline, seed);
+}
+
+}  // namespace
+
+int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_options) {
+  PluginRegistry registry;
+  if (!load_plugins(options, registry)) return 2;
+  Diagnostics diagnostics;
+  SplitOverrides overrides;
+  split_overrides(eval_options.sets, overrides, diagnostics);
+  ScratchDir scratch;
+  std::vector<LoadedScenario> scenarios;
+  std::vector<std::vector<PipelineSpec>> pipelines;  // per scenario
+  for (const std::string& file : eval_options.scenarios) {
+    if (!diagnostics.empty()) break;
+    std::optional<LoadedScenario> loaded = load_scenario_for_run(file, overrides.scenario, registry, scratch.path(), diagnostics);
+    if (!loaded) continue;
+    std::vector<PipelineSpec> specs;
+    const std::vector<std::string> files = eval_options.pipelines.empty() ? std::vector<std::string>{""} : eval_options.pipelines;
+    for (const std::string& p : files)
+      if (auto spec = load_pipeline_for(*loaded, p, overrides.pipeline, registry, diagnostics)) specs.push_back(std::move(*spec));
+    scenarios.push_back(std::move(*loaded));
+    pipelines.push_back(std::move(specs));
+  }
+  if (!diagnostics.empty()) {
+    fmt::print(stderr, "{}", diagnostics.format());
+    return 2;
+  }
+
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    for (std::size_t p = 0; p < pipelines[s].size(); ++p)
+      for (int k = 0; k < eval_options.repetitions; ++k) jobs.push_back({s, p, scenarios[s].scenario.run.seed + static_cast<std::uint64_t>(k)});
+  const std::filesystem::path out_dir = eval_options.out;
+  std::vector<Result> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  Progress progress(jobs.size());
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const Job& job = jobs[i];
+      const LoadedScenario& sc = scenarios[job.scenario];
+      const PipelineSpec& pipeline = pipelines[job.scenario][job.pipeline];
+      RunOutcome outcome;
+      Result& r = results[i];
+      r.status = run_once(sc, pipeline, registry, job.seed, outcome);
+      if (r.status) {
+        r.status = write_run_files(outcome, sc.world.map, out_dir / run_folder(sc.scenario.name, pipeline.name, job.seed));
+        r.record = {sc.scenario.name, pipeline.name, job.seed, outcome.metrics, outcome.expectations_held,
+                    sim::to_string(outcome.log.end)};
+        r.end_reason = outcome.log.end_reason;
+        r.expectations = std::move(outcome.expectations);
+      }
+      r.done = true;
+      progress.tick();
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(
+      jobs.size(), eval_options.jobs > 0 ? static_cast<unsigned>(eval_options.jobs) : cores));
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  std::vector<eval::RunRecord> records;
+  std::vector<eval::ReportRun> report_runs;
+  int failures = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!results[i].status) {
+      log::error("{} seed {}: {}", scenarios[jobs[i].scenario].scenario.name, jobs[i].seed, results[i].status.message());
+      ++failures;
+      continue;
+    }
+    records.push_back(results[i].record);
+    const std::string folder = run_folder(results[i].record.scenario, results[i].record.pipeline, results[i].record.seed);
+    report_runs.push_back({results[i].record, results[i].end_reason, results[i].expectations, folder + "/timeseries.svg",
+                           folder + "/trajectory.svg", folder});
+  }
+  const std::vector<eval::GroupSummary> groups = eval::aggregate(records);
+  const std::string json = eval::summary_json(groups);
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"summary.md", eval::summary_markdown(groups)},
+           {"summary.csv", eval::summary_csv(groups)},
+           {"summary.json", json},
+           {"report.html", eval::report_html(groups, report_runs, "hanav eval")}}) {
+    if (Status s = write_file(out_dir / name, text); !s) {
+      log::error("{}", s.message());
+      return 2;
+    }
+  }
+  if (eval_options.json) {
+    fmt::print("{}\n", json);
+  } else {
+    fmt::print(stderr, "{}", eval::summary_markdown(groups));
+  }
+  fmt::print(stderr, "{} runs; summary.md, summary.csv, summary.json and report.html in {}\n", records.size(), out_dir.string());
+  return failures == 0 ? 0 : 2;
+}
+
+}  // namespace hanav::framework::app

@@ -1,0 +1,55 @@
+// `hanav run SCENARIO [--pipeline P] [--seed N] [--out DIR] [--set k=v]... [--json]`: one simulated
+// episode. Prints the metrics and the expectation results; with --out writes the run's files.
+// Exit 0 when the scenario's `expect:` holds, 1 when it does not, 2 on bad input.
+#include <fmt/format.h>
+
+#include "framework/app/commands.hpp"
+#include "framework/app/scenario_runs.hpp"
+#include "framework/core/log.hpp"
+#include "framework/eval/summary.hpp"
+
+namespace hanav::framework::app {
+
+int run_run(const GlobalOptions& options, const RunCommandOptions& run) {
+  PluginRegistry registry;
+  if (!load_plugins(options, registry)) return 2;
+  Diagnostics diagnostics;
+  SplitOverrides overrides;
+  split_overrides(run.sets, overrides, diagnostics);
+  ScratchDir scratch;
+  std::optional<LoadedScenario> loaded;
+  std::optional<PipelineSpec> pipeline;
+  if (diagnostics.empty()) loaded = load_scenario_for_run(run.scenario, overrides.scenario, registry, scratch.path(), diagnostics);
+  if (loaded) pipeline = load_pipeline_for(*loaded, run.pipeline, overrides.pipeline, registry, diagnostics);
+  if (!loaded || !pipeline) {
+    fmt::print(stderr, "{}", diagnostics.format());
+    return 2;
+  }
+  const std::uint64_t seed = run.seed ? static_cast<std::uint64_t>(*run.seed) : loaded->scenario.run.seed;
+  RunOutcome outcome;
+  if (Status s = run_once(*loaded, *pipeline, registry, seed, outcome); !s) {
+    log::error("{}: {}", run.scenario, s.message());
+    return 2;
+  }
+  if (!run.out.empty()) {
+    if (Status s = write_run_files(outcome, loaded->world.map, run.out); !s) {
+      log::error("{}", s.message());
+      return 2;
+    }
+  }
+  std::string text = fmt::format("scenario {} | pipeline {} | seed {} | {}\n", loaded->scenario.name, pipeline->name, seed,
+                                 outcome.log.end_reason);
+  text += eval::episode_metrics_text(outcome.metrics);
+  for (const eval::ExpectationResult& e : outcome.expectations)
+    text += fmt::format("expect {:<20} {}  {}\n", e.name, e.held ? "holds" : "VIOLATED", e.detail);
+  if (!run.out.empty()) text += fmt::format("files in {}\n", run.out);
+  if (run.json) {
+    fmt::print(stderr, "{}", text);
+    fmt::print("{}\n", eval::episode_metrics_json(outcome.metrics));
+  } else {
+    fmt::print("{}", text);
+  }
+  return outcome.expectations_held ? 0 : 1;
+}
+
+}  // namespace hanav::framework::app

@@ -1,0 +1,112 @@
+#include "framework/app/scenario_runs.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "framework/eval/log_io.hpp"
+#include "framework/eval/plots.hpp"
+#include "framework/eval/summary.hpp"
+
+namespace hanav::framework::app {
+
+bool split_overrides(const std::vector<std::string>& sets, SplitOverrides& out, Diagnostics& diagnostics) {
+  bool ok = true;
+  for (const std::string& text : sets) {
+    Override o;
+    if (!parse_override(text, o, diagnostics)) {
+      ok = false;
+      continue;
+    }
+    constexpr std::string_view kPipeline = "pipeline.";
+    if (o.key.rfind(kPipeline, 0) == 0) {
+      o.key = o.key.substr(kPipeline.size());
+      out.pipeline.push_back(std::move(o));
+    } else {
+      out.scenario.push_back(std::move(o));
+    }
+  }
+  return ok;
+}
+
+std::optional<LoadedScenario> load_scenario_for_run(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                                                    const PluginRegistry& registry, const std::filesystem::path& work_dir,
+                                                    Diagnostics& diagnostics) {
+  std::optional<scenario::Scenario> sc = scenario::load_scenario(file, overrides, registry, diagnostics);
+  if (!sc) return std::nullopt;
+  LoadedScenario loaded;
+  loaded.scenario = std::move(*sc);
+  if (Status s = sim::prepare_world(loaded.scenario, work_dir, loaded.world); !s) {
+    diagnostics.add({file.string(), 0, 0}, "world", s.message());
+    return std::nullopt;
+  }
+  return loaded;
+}
+
+std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, const std::filesystem::path& pipeline_file,
+                                              const std::vector<Override>& overrides, const PluginRegistry& registry,
+                                              Diagnostics& diagnostics) {
+  const std::filesystem::path file = pipeline_file.empty() ? loaded.scenario.run.pipeline : pipeline_file;
+  if (file.empty()) {
+    diagnostics.add({loaded.scenario.file.string(), 0, 0}, "run.pipeline",
+                    "the scenario names no pipeline (run.pipeline) and none was given with --pipeline");
+    return std::nullopt;
+  }
+  std::optional<PipelineSpec> spec = load_pipeline(file, overrides, registry, diagnostics);
+  if (spec) sim::fit_pipeline(*spec, loaded.scenario, loaded.world);
+  return spec;
+}
+
+Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, const PluginRegistry& registry, std::uint64_t seed,
+                RunOutcome& out) {
+  sim::EpisodeRequest request{&loaded.scenario, &pipeline, &loaded.world, &registry, seed, true};
+  if (Status s = sim::run_episode(request, out.log); !s) return s;
+  bool humans_with_goals = false;
+  for (const sim::HumanOutcome& h : out.log.human_outcomes) humans_with_goals = humans_with_goals || h.has_goal;
+  std::optional<sim::EpisodeLog> alone;
+  if (humans_with_goals) {
+    request.robot_present = false;
+    alone.emplace();
+    if (Status s = sim::run_episode(request, *alone); !s) return s;
+  }
+  out.metrics = eval::compute_metrics(out.log, alone ? &*alone : nullptr);
+  out.expectations = eval::check_expectations(loaded.scenario.expect, out.metrics, out.log);
+  out.expectations_held = eval::all_held(out.expectations);
+  return Status::ok();
+}
+
+namespace {
+
+Status write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) return Status::invalid(fmt::format("{}: cannot write the file", file.string()));
+  return Status::ok();
+}
+
+}  // namespace
+
+Status write_run_files(const RunOutcome& outcome, const Costmap& map, const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Status::invalid(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
+  if (Status s = eval::write_log_files(outcome.log, dir); !s) return s;
+  if (Status s = write_text(dir / "metrics.json", eval::episode_metrics_json(outcome.metrics)); !s) return s;
+  if (Status s = write_text(dir / "timeseries.svg", eval::timeseries_svg(outcome.log)); !s) return s;
+  return write_text(dir / "trajectory.svg", eval::trajectory_svg(outcome.log, map));
+}
+
+ScratchDir::ScratchDir() {
+  path_ = std::filesystem::temp_directory_path() / fmt::format("hanav-{}", static_cast<long>(::getpid()));
+  std::error_code ec;
+  std::filesystem::create_directories(path_, ec);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+}  // namespace hanav::framework::app

@@ -1,0 +1,66 @@
+// What `hanav run` and `hanav eval` share: loading a scenario and a pipeline for it, running one
+// repetition (with the no-robot companion run for human_delay), and writing a run's files.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/config/pipeline.hpp"
+#include "framework/eval/expectations.hpp"
+#include "framework/eval/metrics.hpp"
+#include "framework/scenario/scenario.hpp"
+#include "framework/sim/episode.hpp"
+
+namespace hanav::framework::app {
+
+// `--set` arguments: `pipeline.<key>=v` goes to the pipeline, anything else to the scenario.
+struct SplitOverrides {
+  std::vector<Override> scenario;
+  std::vector<Override> pipeline;
+};
+bool split_overrides(const std::vector<std::string>& sets, SplitOverrides& out, Diagnostics& diagnostics);
+
+struct LoadedScenario {
+  scenario::Scenario scenario;
+  sim::PreparedWorld world;
+};
+// Loads and validates a scenario and prepares its world in `work_dir`; problems go to `diagnostics`.
+std::optional<LoadedScenario> load_scenario_for_run(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                                                    const PluginRegistry& registry, const std::filesystem::path& work_dir,
+                                                    Diagnostics& diagnostics);
+// Loads the pipeline (`pipeline_file`, or the scenario's `run.pipeline` when empty) fitted to the scenario.
+std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, const std::filesystem::path& pipeline_file,
+                                              const std::vector<Override>& overrides, const PluginRegistry& registry,
+                                              Diagnostics& diagnostics);
+
+struct RunOutcome {
+  sim::EpisodeLog log;
+  eval::EpisodeMetrics metrics;
+  std::vector<eval::ExpectationResult> expectations;
+  bool expectations_held = true;
+};
+// One repetition with `seed`. Humans with goals also run without the robot (same seed) for
+// human_delay. A non-ok status: the episode could not be set up.
+Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, const PluginRegistry& registry, std::uint64_t seed,
+                RunOutcome& out);
+
+// The run's files in `dir`: steps.csv, humans.csv, events.csv, timing.csv, metrics.json,
+// timeseries.svg, trajectory.svg.
+Status write_run_files(const RunOutcome& outcome, const Costmap& map, const std::filesystem::path& dir);
+
+// A process-private scratch folder (removed by the destructor).
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace hanav::framework::app

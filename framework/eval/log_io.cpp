@@ -1,0 +1,114 @@
+// CSV files of an episode log (log_io.hpp).
+#include "framework/eval/log_io.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <tuple>
+#include <vector>
+
+#include "framework/eval/text.hpp"
+
+namespace hanav::framework::eval {
+
+namespace {
+
+std::string num(double value) { return fixed(value, kCsvDecimals); }
+
+struct EventRow {
+  double t = 0.0;
+  int order = 0;  // mode, contact, human_goal, end: the tie-break at equal times
+  std::string text;
+};
+
+}  // namespace
+
+std::string steps_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode\n";
+  for (const sim::StepSample& s : log.steps) {
+    out +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", num(s.t), num(s.robot.x), num(s.robot.y), num(s.robot.theta),
+                    num(s.robot_velocity.vx), num(s.robot_velocity.vy), num(s.robot_velocity.omega), num(s.command.vx),
+                    num(s.command.vy), num(s.command.omega), to_string(s.mode));
+  }
+  return out;
+}
+
+std::string humans_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,id,x,y,vx,vy,theta,radius\n";
+  for (const sim::StepSample& s : log.steps) {
+    const std::size_t begin = std::min<std::size_t>(s.human_begin, log.humans.size());
+    const std::size_t end = std::min<std::size_t>(begin + s.human_count, log.humans.size());
+    for (std::size_t i = begin; i < end; ++i) {
+      const sim::HumanSample& h = log.humans[i];
+      out += fmt::format("{},{},{},{},{},{},{},{}\n", num(s.t), h.id, num(h.x), num(h.y), num(h.vx), num(h.vy),
+                         num(h.theta), num(h.radius));
+    }
+  }
+  return out;
+}
+
+std::string events_csv(const sim::EpisodeLog& log) {
+  std::vector<EventRow> rows;
+  for (std::size_t k = 0; k < log.steps.size(); ++k) {
+    const sim::StepSample& s = log.steps[k];
+    if (k > 0 && log.steps[k - 1].mode == s.mode) continue;
+    const std::string from = k == 0 ? "start" : to_string(log.steps[k - 1].mode);
+    rows.push_back({s.t, 0, fmt::format("{},mode,,{} -> {}", num(s.t), from, to_string(s.mode))});
+  }
+  for (const sim::ContactEvent& c : log.contacts) {
+    const std::string what = c.object == 0 ? std::string("obstacle") : fmt::format("human {}", c.object);
+    rows.push_back({c.t, 1, fmt::format("{},contact,{},{}", num(c.t), c.object, what)});
+  }
+  for (const sim::HumanOutcome& h : log.human_outcomes) {
+    if (!h.has_goal || !std::isfinite(h.reached_time)) continue;
+    rows.push_back({h.reached_time, 2, fmt::format("{},human_goal,{},reached its goal", num(h.reached_time), h.id)});
+  }
+  const std::string reason = log.end_reason.empty() ? std::string(sim::to_string(log.end))
+                                                    : std::string(sim::to_string(log.end)) + ": " + log.end_reason;
+  rows.push_back({log.end_time, 3, fmt::format("{},end,,{}", num(log.end_time), csv_field(reason))});
+  std::stable_sort(rows.begin(), rows.end(), [](const EventRow& a, const EventRow& b) {
+    return std::tie(a.t, a.order) < std::tie(b.t, b.order);
+  });
+  std::string out = "t,event,object,detail\n";
+  for (const EventRow& r : rows) out += r.text + "\n";
+  return out;
+}
+
+std::string timing_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,cycle_ms,solver_iterations,status,mode\n";
+  for (const sim::CycleSample& c : log.cycles) {
+    out += fmt::format("{},{},{},{},{}\n", num(c.t), num(c.cycle_ms), c.solver_iterations, to_string(c.status),
+                       to_string(c.mode));
+  }
+  return out;
+}
+
+Status write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) return Status::invalid(path.string() + ": cannot create the file (" + std::strerror(errno) + ")");
+  file.write(text.data(), static_cast<std::streamsize>(text.size()));
+  file.close();
+  if (!file) return Status::invalid(path.string() + ": cannot write the file (" + std::strerror(errno) + ")");
+  return Status::ok();
+}
+
+Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) return Status::invalid(folder.string() + ": cannot create the run folder (" + ec.message() + ")");
+  const std::pair<const char*, std::string> files[] = {{"steps.csv", steps_csv(log)},
+                                                       {"humans.csv", humans_csv(log)},
+                                                       {"events.csv", events_csv(log)},
+                                                       {"timing.csv", timing_csv(log)}};
+  for (const auto& [name, text] : files) {
+    if (Status s = write_text_file(folder / name, text); !s) return s;
+  }
+  return Status::ok();
+}
+
+}  // namespace hanav::framework::eval

@@ -1,0 +1,35 @@
+// An episode log written as CSV files for users (spreadsheets, pandas, gnuplot).
+//
+// What it is for: `hanav run --out DIR` and `hanav eval` leave one folder per run with
+//   steps.csv   t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode   (robot; velocities body frame)
+//   humans.csv  t,id,x,y,vx,vy,theta,radius                            (present humans; map frame)
+//   events.csv  t,event,object,detail   event = mode | contact | human_goal | end, in time order
+//               (at equal times in that order); object = human id, 0 for a map obstacle
+//   timing.csv  t,cycle_ms,solver_iterations,status,mode                 (one row per planning cycle)
+// The first three hold only simulated quantities, printed with a fixed number of decimals, so the
+// same log gives the same bytes on every run and machine (diff them to compare runs). Wall-clock
+// numbers (`cycle_ms`) are only in timing.csv.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "framework/sim/episode_log.hpp"
+#include "hanav/status.hpp"
+
+namespace hanav::framework::eval {
+
+inline constexpr int kCsvDecimals = 6;
+
+std::string steps_csv(const sim::EpisodeLog& log);
+std::string humans_csv(const sim::EpisodeLog& log);
+std::string events_csv(const sim::EpisodeLog& log);
+std::string timing_csv(const sim::EpisodeLog& log);
+
+// Writes the four files into `folder` (created when missing), replacing older ones.
+Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& folder);
+
+// Writes `text` to `path` as is (binary, no newline translation); a status naming the file on error.
+Status write_text_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace hanav::framework::eval

@@ -1,0 +1,33 @@
+// SVG figures of one episode, like the paper's figures (Singamaneni et al., IROS 2021, Figs. 5-6:
+// robot velocity and human-robot distance over time, trajectories on the map).
+//
+// What it is for: `hanav eval` writes them next to each run's CSV files and the HTML report shows
+// them. Both are plain SVG text (no scripts, no external references; the map is an embedded PNG),
+// and a pure function of their inputs.
+//   timeseries_svg   two stacked panels over time: robot speed |v| (from the body velocity) and
+//                    the minimum human-robot centre distance; each drawn as segments coloured by
+//                    the planning mode of the step (mode_colour), contacts as dashed lines.
+//   trajectory_svg   the map with the robot (filled circles of robot_radius, heading tick) and each
+//                    human (dashed circles of its radius) every ~0.5 s, coloured by time (viridis
+//                    ramp with a legend), the robot's start (square) and goal (cross).
+#pragma once
+
+#include <string>
+
+#include "framework/sim/episode_log.hpp"
+#include "hanav/costmap.hpp"
+
+namespace hanav::framework::eval {
+
+// "#1f77b4" SingleBand, "#2ca02c" DualBand, "#ff7f0e" VelObs, "#d62728" Backoff.
+const char* mode_colour(PlanningMode mode);
+
+// A colour of the viridis ramp for `fraction` in [0, 1] (clamped), as "#rrggbb".
+std::string time_colour(double fraction);
+
+std::string timeseries_svg(const sim::EpisodeLog& log);
+
+// `map` may be empty (no cells): the extent then comes from the trajectories.
+std::string trajectory_svg(const sim::EpisodeLog& log, const Costmap& map);
+
+}  // namespace hanav::framework::eval

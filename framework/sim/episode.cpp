@@ -1,0 +1,214 @@
+#include "framework/sim/episode.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "framework/config/param_validation.hpp"
+#include "framework/pipeline/pipeline.hpp"
+#include "framework/pipeline/runner.hpp"
+#include "framework/plugin_host/guard.hpp"
+#include "framework/sim/contacts.hpp"
+#include "framework/sim/humans.hpp"
+#include "framework/sim/perception.hpp"
+
+namespace hanav::framework::sim {
+
+Status prepare_world(const scenario::Scenario& scenario, const std::filesystem::path& work_dir, PreparedWorld& out) {
+  if (Status s = scenario::world_costmap(scenario.world, out.map); !s) return s;
+  if (!scenario.world.map.empty()) {
+    out.map_file = scenario.world.map;
+    return Status::ok();
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(work_dir, ec);
+  if (ec) return Status::invalid(fmt::format("{}: cannot create the folder: {}", work_dir.string(), ec.message()));
+  out.map_file = work_dir / (scenario.name + "_map.yaml");
+  return scenario::write_map_files(out.map, out.map_file);
+}
+
+void fit_pipeline(PipelineSpec& spec, const scenario::Scenario& scenario, const PreparedWorld& world) {
+  spec.robot = scenario.robot.limits;
+  for (NodeSpec& node : spec.nodes) {
+    for (PluginUse& layer : node.layers)
+      if (layer.plugin == "static_map") layer.params.set("map", world.map_file.string());
+    if (node.kind == NodeKind::kBandPlanner) node.params.set("solve_budget_ms", 10000.0);
+  }
+}
+
+namespace {
+
+// The planner humans plan with (conflict_aware): A* with its defaults, on the simulator's map.
+PluginPtr<GlobalPlanner> human_planner(const PluginRegistry& registry, PluginHostImpl& host) {
+  PluginPtr<GlobalPlanner> planner;
+  const RegisteredPlugin* astar = registry.find(PluginKind::kGlobalPlanner, "astar");
+  Params params;
+  if (astar == nullptr || !default_params(astar->descriptor.schema, params) || !registry.create<GlobalPlanner>("astar", planner)) {
+    return {};
+  }
+  if (!guarded("astar", [&] { return planner->configure(params, host); })) return {};
+  return planner;
+}
+
+bool at_goal(const Pose2D& p, const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
+  return planar_norm(p.x - goal.x, p.y - goal.y) <= xy_tolerance && std::abs(normalize_angle(p.theta - goal.theta)) <= yaw_tolerance;
+}
+
+}  // namespace
+
+Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
+  const scenario::Scenario& sc = *request.scenario;
+  const Costmap& map = request.world->map;
+  const double dt = sc.run.sim_dt;
+  log = EpisodeLog{};
+  log.scenario = sc.name;
+  log.pipeline = request.pipeline->name;
+  log.seed = request.seed;
+  log.sim_dt = dt;
+  log.timeout = sc.run.timeout;
+  log.robot_radius = sc.robot.limits.footprint_radius;
+  log.start = sc.robot.start;
+  log.goal = sc.robot.goal;
+  log.robot_present = request.robot_present;
+
+  // The pipeline, its runner and the base.
+  std::unique_ptr<Pipeline> pipeline;
+  if (Status s = Pipeline::build(*request.pipeline, *request.registry, pipeline); !s) return s;
+  std::unique_ptr<PipelineRunner> runner;
+  if (Status s = PipelineRunner::create(*pipeline, RunnerSettings{}, runner); !s) return s;
+  const optim::BandPlannerSettings& planner_settings = runner->band_planner().settings();
+  log.xy_goal_tolerance = planner_settings.xy_goal_tolerance;
+  log.yaw_goal_tolerance = planner_settings.yaw_goal_tolerance;
+  Driver* driver = nullptr;
+  PluginPtr<Driver> own_driver;
+  PluginHostImpl sim_host("simulator", sc.robot.limits);
+  if (const std::string id = pipeline->first_node(NodeKind::kDriver); !id.empty()) {
+    driver = pipeline->driver(id);
+  } else {
+    const RegisteredPlugin* base = request.registry->find(PluginKind::kDriver, "sim_base");
+    Params params;
+    if (base == nullptr) return Status::not_found("the simulator needs the driver plugin 'sim_base', which is not loaded");
+    if (Status s = default_params(base->descriptor.schema, params); !s) return s;
+    if (Status s = request.registry->create<Driver>("sim_base", own_driver); !s) return s;
+    if (Status s = guarded("sim_base", [&] { return own_driver->configure(params, sim_host); }); !s) return s;
+    driver = own_driver.get();
+  }
+  RobotState robot;
+  robot.pose = sc.robot.start;
+  if (Status s = guarded("driver", [&] { return driver->reset(robot); }); !s) return s;
+
+  // The humans.
+  std::vector<scenario::Human> agents;
+  if (Status s = scenario::expand_humans(sc, request.seed, agents); !s) return s;
+  Humans humans;
+  if (Status s = humans.create(*request.registry, sc, std::move(agents), request.seed, sc.robot.limits); !s) return s;
+  PluginHostImpl planner_host("simulator.human_planner", sc.robot.limits);
+  PluginPtr<GlobalPlanner> planner = human_planner(*request.registry, planner_host);
+
+  Perception perception(sc.run.perception, sdk::Random::derive(request.seed, 0xfeedULL));
+  ContactTracker contacts(log.robot_radius);
+  std::vector<HumanTrack> seen;
+  std::size_t next_goal_change = 0;
+  Pose2D goal = sc.robot.goal;
+  runner->set_goal(goal);
+  const double cycle_period = 1.0 / request.pipeline->rate_hz;
+  double next_cycle = 0.0;
+  Twist2D command;
+  PlanningMode mode = PlanningMode::kSingleBand;
+  bool planned_once = false;
+  const long steps = static_cast<long>(std::ceil(sc.run.timeout / dt - 1e-9));
+  std::string fault;
+  log.end = EpisodeEnd::kTimeout;
+  log.end_reason = fmt::format("timeout after {:.1f} s", sc.run.timeout);
+  const RobotState far_away{{1e6, 1e6, 0.0}, {}, 0.0};
+
+  for (long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    while (next_goal_change < sc.robot.goal_changes.size() && sc.robot.goal_changes[next_goal_change].at <= t + 1e-9) {
+      goal = sc.robot.goal_changes[next_goal_change++].goal;
+      log.goal = goal;
+      runner->set_goal(goal);
+    }
+    humans.update_presence(t);
+    if (request.robot_present) {
+      if (!driver->read_state(robot)) {
+        log.end = EpisodeEnd::kSimulatorFault;
+        log.end_reason = "the driver reported no state";
+        log.end_time = t;
+        break;
+      }
+      if (perception.due(t)) perception.observe(t, robot.pose, map, humans.present(), seen);
+      if (t + 1e-9 >= next_cycle) {
+        next_cycle += cycle_period;
+        WorldSnapshot world;
+        world.time = t;
+        world.robot = robot;
+        world.goal = goal;
+        world.humans = seen;
+        const CycleResult cycle = runner->cycle(world);
+        command = cycle.command;
+        mode = cycle.mode;
+        if (!planned_once && !runner->global_path().empty()) {
+          planned_once = true;
+          log.reference_length = runner->global_path_length();
+        }
+        log.cycles.push_back({t, cycle.cycle_ms, cycle.solver_iterations, cycle.status.code(), cycle.mode});
+        guarded("driver", [&] { return driver->send(command, t); });
+      }
+    }
+    StepSample sample;
+    sample.t = t;
+    sample.robot = request.robot_present ? robot.pose : far_away.pose;
+    sample.robot_velocity = robot.velocity;
+    sample.command = command;
+    sample.mode = mode;
+    sample.human_begin = static_cast<std::uint32_t>(log.humans.size());
+    for (const HumanTrack& h : humans.present())
+      log.humans.push_back({h.id, h.pose.x, h.pose.y, h.velocity.vx, h.velocity.vy, h.pose.theta, h.radius});
+    sample.human_count = static_cast<std::uint32_t>(log.humans.size()) - sample.human_begin;
+    log.steps.push_back(sample);
+
+    if (request.robot_present && at_goal(robot.pose, goal, log.xy_goal_tolerance, log.yaw_goal_tolerance) &&
+        next_goal_change >= sc.robot.goal_changes.size()) {
+      log.end = EpisodeEnd::kGoalReached;
+      log.end_reason = fmt::format("goal reached at {:.2f} s", t);
+      log.end_time = t;
+      break;
+    }
+    if (!request.robot_present && humans.all_goals_done() && next_goal_change >= sc.robot.goal_changes.size()) {
+      log.end = EpisodeEnd::kGoalReached;
+      log.end_reason = fmt::format("every human reached its goal at {:.2f} s", t);
+      log.end_time = t;
+      break;
+    }
+    if (k >= steps) {
+      log.end_time = t;
+      break;
+    }
+    // Advance the world by one step.
+    const Pose2D before = robot.pose;
+    if (request.robot_present) {
+      driver->step(dt);
+      driver->read_state(robot);
+    }
+    if (!humans.step(t, dt, map, planner ? planner.get() : nullptr, request.robot_present ? robot : far_away,
+                     request.robot_present ? log.robot_radius : 0.0, fault)) {
+      log.end = EpisodeEnd::kSimulatorFault;
+      log.end_reason = fault;
+      log.end_time = t;
+      break;
+    }
+    humans.update_presence(t + dt);
+    if (request.robot_present) {
+      contacts.step(t + dt, map, {before.x, before.y}, {robot.pose.x, robot.pose.y}, humans.previous(), humans.present(),
+                    log.contacts);
+    }
+  }
+  if (log.reference_length <= 0.0) log.reference_length = planar_norm(sc.robot.goal.x - sc.robot.start.x, sc.robot.goal.y - sc.robot.start.y);
+  humans.outcomes(log.human_outcomes);
+  driver->stop();
+  runner->flush_sinks();
+  return Status::ok();
+}
+
+}  // namespace hanav::framework::sim

@@ -1,0 +1,145 @@
+#include "sim_base_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace hanav::plugins {
+
+namespace {
+
+bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
+
+// `value` moved toward `target` by at most `max_change`.
+double approach(double value, double target, double max_change) {
+  return value + std::clamp(target - value, -max_change, max_change);
+}
+
+// sin(h) / h, accurate near 0 (Taylor series: 1 - h^2/6 + h^4/120, error below 1e-20 for |h| < 1e-4).
+double sinc(double h) {
+  if (std::abs(h) < 1e-4) {
+    const double h2 = h * h;
+    return 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
+  }
+  return std::sin(h) / h;
+}
+
+}  // namespace
+
+Pose2D integrate_twist(const Pose2D& pose, const Twist2D& twist, double dt) {
+  // A constant body twist moves along a circular arc (or a line when omega = 0). Its chord has
+  // length |v| * dt * sin(h) / h with h = omega * dt / 2 and points at heading theta + h, i.e. the
+  // body-frame displacement is rotated by theta + h and scaled by sinc(h): the closed form of
+  // x' = x + (vx (sin th' - sin th) + vy (cos th' - cos th)) / omega, and likewise for y
+  // (e.g. Siegwart, Nourbakhsh, Scaramuzza, "Introduction to Autonomous Mobile Robots", 2nd ed.,
+  // §5.2.4), written so that it stays accurate as omega -> 0.
+  const double h = 0.5 * twist.omega * dt;
+  const double scale = dt * sinc(h);
+  const double c = std::cos(pose.theta + h);
+  const double s = std::sin(pose.theta + h);
+  Pose2D out;
+  out.x = pose.x + scale * (c * twist.vx - s * twist.vy);
+  out.y = pose.y + scale * (s * twist.vx + c * twist.vy);
+  out.theta = normalize_angle(pose.theta + twist.omega * dt);
+  return out;
+}
+
+ParamSchema SimBaseDriver::schema() {
+  ParamSchema schema;
+  schema.add(ParamSpec::real("command_timeout", 0.5)
+                 .unit("s")
+                 .range(1e-3, 1e6)
+                 .doc("watchdog: when the last command is older than this the command becomes zero"));
+  schema.add(ParamSpec::boolean("stop_immediately", false)
+                 .doc("stop() zeroes the velocity at once instead of decelerating within the limits"));
+  return schema;
+}
+
+Status SimBaseDriver::configure(const Params& params, PluginHost& host) {
+  command_timeout_ = params.real("command_timeout");
+  stop_immediately_ = params.boolean("stop_immediately");
+  if (!std::isfinite(command_timeout_) || command_timeout_ <= 0.0)
+    return Status::invalid("sim_base: command_timeout must be a finite number > 0 s");
+  const RobotLimits& l = host.robot();
+  const struct {
+    const char* name;
+    double value;
+    bool positive;  // must be > 0 (otherwise >= 0)
+  } checks[] = {
+      {"max_vel_x", l.max_vel_x, false},         {"max_vel_x_backwards", l.max_vel_x_backwards, false},
+      {"max_vel_y", l.max_vel_y, false},         {"max_vel_theta", l.max_vel_theta, false},
+      {"acc_lim_x", l.acc_lim_x, true},          {"acc_lim_theta", l.acc_lim_theta, true},
+      {"acc_lim_y", l.acc_lim_y, l.holonomic()},
+  };
+  std::string problems;
+  for (const auto& c : checks) {
+    if (!std::isfinite(c.value) || c.value < 0.0 || (c.positive && c.value == 0.0)) {
+      problems += std::string(problems.empty() ? "" : "; ") + "robot limit " + c.name + " = " +
+                  std::to_string(c.value) + " must be finite and " + (c.positive ? "> 0" : ">= 0");
+      if (c.positive && std::string(c.name) == "acc_lim_y") problems += " (the robot is holonomic: max_vel_y > 0)";
+    }
+  }
+  if (!problems.empty()) return Status::invalid("sim_base: " + problems);
+  limits_ = l;
+  configured_ = true;
+  reset_done_ = false;
+  return Status::ok();
+}
+
+Twist2D SimBaseDriver::clamp_to_limits(const Twist2D& twist) const {
+  Twist2D out;
+  out.vx = std::clamp(twist.vx, -limits_.max_vel_x_backwards, limits_.max_vel_x);
+  out.vy = limits_.holonomic() ? std::clamp(twist.vy, -limits_.max_vel_y, limits_.max_vel_y) : 0.0;
+  out.omega = std::clamp(twist.omega, -limits_.max_vel_theta, limits_.max_vel_theta);
+  return out;
+}
+
+Status SimBaseDriver::reset(const RobotState& initial) {
+  if (!configured_) return {StatusCode::kFailedPrecondition, "sim_base: reset before configure"};
+  const Pose2D& p = initial.pose;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) || !finite(initial.velocity) ||
+      !std::isfinite(initial.stamp))
+    return Status::invalid("sim_base: the initial robot state is not finite");
+  state_.pose = {p.x, p.y, normalize_angle(p.theta)};
+  state_.velocity = clamp_to_limits(initial.velocity);
+  state_.stamp = initial.stamp;
+  command_ = Twist2D{};
+  last_command_time_ = initial.stamp;
+  reset_done_ = true;
+  return Status::ok();
+}
+
+Status SimBaseDriver::send(const Twist2D& command, double now) {
+  if (!reset_done_) return {StatusCode::kFailedPrecondition, "sim_base: send before reset"};
+  last_command_time_ = now;
+  if (!finite(command) || !std::isfinite(now)) {
+    command_ = Twist2D{};
+    return Status::invalid("sim_base: non-finite command (stored as zero)");
+  }
+  command_ = clamp_to_limits(command);
+  return Status::ok();
+}
+
+bool SimBaseDriver::read_state(RobotState& state) {
+  if (!reset_done_) return false;
+  state = state_;
+  return true;
+}
+
+void SimBaseDriver::step(double dt) {
+  if (!reset_done_ || !std::isfinite(dt) || dt <= 0.0) return;
+  if (state_.stamp - last_command_time_ > command_timeout_) command_ = Twist2D{};
+  Twist2D& v = state_.velocity;
+  v.vx = approach(v.vx, command_.vx, limits_.acc_lim_x * dt);
+  v.vy = limits_.holonomic() ? approach(v.vy, command_.vy, limits_.acc_lim_y * dt) : 0.0;
+  v.omega = approach(v.omega, command_.omega, limits_.acc_lim_theta * dt);
+  state_.pose = integrate_twist(state_.pose, v, dt);
+  state_.stamp += dt;
+}
+
+void SimBaseDriver::stop() {
+  command_ = Twist2D{};
+  if (stop_immediately_) state_.velocity = Twist2D{};
+}
+
+}  // namespace hanav::plugins
