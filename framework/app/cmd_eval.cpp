@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <mutex>
 #include <thread>
@@ -26,6 +27,8 @@ struct Job {
 
 struct Result {
   bool done = false;
+  double wall_s = 0.0;       // this run's wall time (episode, companion run, files)
+  double simulated_s = 0.0;  // simulated time of the episode
   Status status;
   eval::RunRecord record;
   std::string end_reason;
@@ -68,6 +71,8 @@ std::string run_folder(const std::string& scenario, const std::string& pipeline,
 int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_options) {
   PluginRegistry registry;
   if (!load_plugins(options, registry)) return 2;
+  // Many episodes: every plugin's info line (e.g. "loaded map ...") would drown the progress bar.
+  if (log::level() == LogLevel::kInfo) log::set_level(LogLevel::kWarn);
   Diagnostics diagnostics;
   SplitOverrides overrides;
   split_overrides(eval_options.sets, overrides, diagnostics);
@@ -105,7 +110,9 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
       const PipelineSpec& pipeline = pipelines[job.scenario][job.pipeline];
       RunOutcome outcome;
       Result& r = results[i];
+      const auto t0 = std::chrono::steady_clock::now();
       r.status = run_once(sc, pipeline, registry, job.seed, outcome);
+      r.simulated_s = outcome.log.end_time;
       if (r.status) {
         r.status = write_run_files(outcome, sc.world.map, out_dir / run_folder(sc.scenario.name, pipeline.name, job.seed));
         r.record = {sc.scenario.name, pipeline.name, job.seed, outcome.metrics, outcome.expectations_held,
@@ -113,6 +120,7 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
         r.end_reason = outcome.log.end_reason;
         r.expectations = std::move(outcome.expectations);
       }
+      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.done = true;
       progress.tick();
     }
@@ -140,6 +148,8 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
     report_runs.push_back({results[i].record, results[i].end_reason, results[i].expectations, folder + "/timeseries.svg",
                            folder + "/trajectory.svg", folder});
   }
+  double wall = 0.0, simulated = 0.0;
+  for (const Result& r : results) wall += r.wall_s, simulated += r.simulated_s;
   const std::vector<eval::GroupSummary> groups = eval::aggregate(records);
   const std::string json = eval::summary_json(groups);
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
@@ -157,6 +167,8 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   } else {
     fmt::print(stderr, "{}", eval::summary_markdown(groups));
   }
+  fmt::print(stderr, "{:.0f} s simulated in {:.1f} s of run time on {} threads: {:.1f}x real time per run\n", simulated, wall, threads,
+             wall > 0.0 ? simulated / wall : 0.0);
   fmt::print(stderr, "{} runs; summary.md, summary.csv, summary.json and report.html in {}\n", records.size(), out_dir.string());
   return failures == 0 ? 0 : 2;
 }

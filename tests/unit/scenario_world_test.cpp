@@ -2,6 +2,8 @@
 // humans expanded for a seed (crowd placement, replayed people), the shipped scenario files, and
 // `hanav validate` on scenario files.
 #include <gtest/gtest.h>
+
+#include "cli_support.hpp"
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -365,21 +367,8 @@ TEST(ShippedScenarios, AllLoadWithoutProblemsAndExpand) {
 
 // ---- `hanav validate` ---------------------------------------------------------------------------
 
-struct Cli {
-  int exit_code = -1;
-  std::string out;
-};
-
-Cli hanav(const std::string& args) {
-  Cli r;
-  FILE* pipe = popen((std::string(HANAV_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Cli = hanav::testing::CliResult;
+Cli hanav(const std::string& args) { return hanav::testing::run_hanav(args); }
 
 const std::string kHumanFree = R"(hanav_scenario: 1
 name: cli_scenario
