@@ -43,12 +43,8 @@ int run_run(const GlobalOptions& options, const RunCommandOptions& run) {
   for (const eval::ExpectationResult& e : outcome.expectations)
     text += fmt::format("expect {:<20} {}  {}\n", e.name, e.held ? "holds" : "VIOLATED", e.detail);
   if (!run.out.empty()) text += fmt::format("files in {}\n", run.out);
-  if (run.json) {
-    fmt::print(stderr, "{}", text);
-    fmt::print("{}\n", eval::episode_metrics_json(outcome.metrics));
-  } else {
-    fmt::print("{}", text);
-  }
+  fmt::print(stderr, "{}", text);
+  if (run.json) fmt::print("{}\n", eval::episode_metrics_json(outcome.metrics));
   return outcome.expectations_held ? 0 : 1;
 }
 
