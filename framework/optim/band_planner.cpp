@@ -206,6 +206,12 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   for (PlannerTerm& t : terms_) {
     Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
     if (!s) return Status(s.code(), fmt::format("term '{}': {}", t.name, s.message()));
+    const TermSignature sig = t.term->signature();
+    if (sig.residuals < 0 || sig.residuals > kMaxTermResiduals) {
+      return Status::invalid(fmt::format("term '{}': {} residuals per window after prepare (0..{} allowed)", t.name, sig.residuals,
+                                         kMaxTermResiduals));
+    }
+    if (sig.residuals == 0 && !t.constraint) continue;  // nothing to do this cycle (e.g. no humans in view)
     bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
   }
   std::span<HumanBand> no_humans;

@@ -13,10 +13,6 @@ constexpr int kMaxResiduals = 16;
 constexpr int kMaxColumns = 4 * 8;
 }  // namespace
 
-int BandProblem::var_index(const KnotRef& k, int component) const {
-  return band_var_[static_cast<std::size_t>(k.band)][static_cast<std::size_t>(4 * k.index + component)];
-}
-
 int BandProblem::group_of(const KnotRef& k) const {
   return band_group_[static_cast<std::size_t>(k.band)][static_cast<std::size_t>(k.index)];
 }
@@ -33,15 +29,23 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   }
   x_.clear();
   groups_.clear();
-  band_var_.assign(1 + humans_.size(), {});
-  band_group_.assign(1 + humans_.size(), {});
+  band_var_.resize(1 + humans_.size());
+  band_group_.resize(1 + humans_.size());
+  band_time_.resize(1 + humans_.size());
   for (int b = 0; b < static_cast<int>(band_var_.size()); ++b) {
     const Band& knots = band(b);
     const int n = static_cast<int>(knots.size());
     auto& vars = band_var_[static_cast<std::size_t>(b)];
     auto& grp = band_group_[static_cast<std::size_t>(b)];
+    auto& time = band_time_[static_cast<std::size_t>(b)];
     vars.assign(static_cast<std::size_t>(4 * n), -1);
     grp.assign(static_cast<std::size_t>(n), -1);
+    time.resize(static_cast<std::size_t>(n));
+    double t = 0.0;
+    for (int i = 0; i < n; ++i) {
+      time[static_cast<std::size_t>(i)] = t;
+      t += knots[static_cast<std::size_t>(i)].dt;
+    }
     for (int i = 0; i < n - 1; ++i) {
       const Knot& k = knots[static_cast<std::size_t>(i)];
       VariableGroup g;
@@ -72,35 +76,52 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   }
   num_residuals_ = 0;
   num_constraints_ = 0;
-  jac_rows_.clear();
-  jac_cols_.clear();
-  con_rows_.clear();
-  con_cols_.clear();
-  jac_source_.clear();
-  con_source_.clear();
+  // Rows and triplet ranges first, then the triplets written in place (no push_back per entry).
+  int residual_entries = 0;
+  int constraint_entries = 0;
   for (Block& b : blocks_) {
     int& row = b.constraint ? num_constraints_ : num_residuals_;
-    auto& rows = b.constraint ? con_rows_ : jac_rows_;
-    auto& cols = b.constraint ? con_cols_ : jac_cols_;
+    int& entries = b.constraint ? constraint_entries : residual_entries;
     b.row = row;
-    b.jac_offset = static_cast<int>(rows.size());
-    auto& source = b.constraint ? con_source_ : jac_source_;
+    b.jac_offset = entries;
+    row += b.rows;
+    entries += b.rows * b.free_variables;
+  }
+  jac_rows_.resize(static_cast<std::size_t>(residual_entries));
+  jac_cols_.resize(static_cast<std::size_t>(residual_entries));
+  jac_source_.resize(static_cast<std::size_t>(residual_entries));
+  con_rows_.resize(static_cast<std::size_t>(constraint_entries));
+  con_cols_.resize(static_cast<std::size_t>(constraint_entries));
+  con_source_.resize(static_cast<std::size_t>(constraint_entries));
+  for (const Block& b : blocks_) {
+    const std::size_t first = static_cast<std::size_t>(b.jac_offset);
+    int* rows = (b.constraint ? con_rows_ : jac_rows_).data() + first;
+    int* cols = (b.constraint ? con_cols_ : jac_cols_).data() + first;
+    int* source = (b.constraint ? con_source_ : jac_source_).data() + first;
+    // Blocks whose knot variables are all free need no source: fill_jacobian has the term write them
+    // in place.
+    const bool all_free = b.free_variables == 4 * b.knots;
+    int e = 0;
     for (int r = 0; r < b.rows; ++r) {
       for (int k = 0; k < b.knots; ++k) {
         for (int c = 0; c < 4; ++c) {
-          const int v = var_index(b.knot[k], c);
+          const int v = b.var[4 * k + c];
           if (v < 0) continue;
-          rows.push_back(row + r);
-          cols.push_back(v);
-          source.push_back(r * 4 * b.knots + 4 * k + c);  // where the entry sits in the term's Jacobian
+          rows[e] = b.row + r;
+          cols[e] = v;
+          if (!all_free) source[e] = r * 4 * b.knots + 4 * k + c;  // where the entry sits in the term's Jacobian
+          ++e;
         }
       }
     }
-    row += b.rows;
   }
   saved_ = x_;
+  values_id_ = ++last_values_id_;  // new values: no cost known yet
+  saved_values_id_ = values_id_;
   scratch_jac_.assign(kMaxResiduals * kMaxColumns, 0.0);
   scratch_res_.assign(kMaxResiduals, 0.0);
+  jacobian_residuals_.assign(static_cast<std::size_t>(num_residuals_), 0.0);
+  jacobian_residuals_id_ = 0;
   scratch_plus_.assign(kMaxResiduals, 0.0);
   scratch_minus_.assign(kMaxResiduals, 0.0);
   ++version_;
@@ -143,15 +164,21 @@ void BandProblem::add_windows(int term_index, const TermSignature& sig, bool con
 
 void BandProblem::add_block(int term_index, const TermSignature& sig, bool constraint, int band_index, int start,
                             int human_band, int human_start) {
-  Block b;
+  Block& b = blocks_.emplace_back();  // built in place; dropped again when it has nothing to do
   b.term = term_index;
+  b.plugin = terms_[static_cast<std::size_t>(term_index)].term;
   b.constraint = constraint;
+  b.analytic = sig.analytic_jacobian;
+  b.scale = constraint ? 1.0 : sqrt_weight_[static_cast<std::size_t>(term_index)];
   b.rows = constraint ? sig.constraint_rows : sig.residuals;
-  if (b.rows <= 0) return;
+  if (b.rows <= 0) {
+    blocks_.pop_back();
+    return;
+  }
   b.first_index = start;
   const Band& knots = band(band_index);
   b.band_size = static_cast<int>(knots.size());
-  for (int i = 0; i < start; ++i) b.time_at_first += knots[static_cast<std::size_t>(i)].dt;
+  b.time_at_first = band_time_[static_cast<std::size_t>(band_index)][static_cast<std::size_t>(start)];
   for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {band_index, start + i};
   b.robot_knots = band_index == 0 ? sig.window : 0;
   if (band_index > 0) b.human = band_index - 1;
@@ -161,83 +188,93 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
   }
   for (int k = 0; k < b.knots; ++k) {
     const int g = group_of(b.knot[k]);
-    if (g >= 0) b.groups.push_back(g);
+    if (g >= 0) b.groups[b.group_count++] = g;
+    const int* band_vars =
+        &band_var_[static_cast<std::size_t>(b.knot[k].band)][static_cast<std::size_t>(4 * b.knot[k].index)];
     for (int c = 0; c < 4; ++c) {
-      b.var[4 * k + c] = var_index(b.knot[k], c);
+      b.var[4 * k + c] = band_vars[c];
       if (b.var[4 * k + c] >= 0) ++b.free_variables;
     }
+    const int* v = b.var + 4 * k;
+    b.free_from[k] = v[0] >= 0 && v[1] == v[0] + 1 && v[2] == v[0] + 2 && v[3] == v[0] + 3 ? v[0] : -1;
     b.stored[k] = &band(b.knot[k].band)[static_cast<std::size_t>(b.knot[k].index)];
   }
-  if (b.groups.empty()) return;  // nothing to optimise in this window
-  blocks_.push_back(std::move(b));
+  if (b.group_count == 0) {  // nothing to optimise in this window
+    blocks_.pop_back();
+    return;
+  }
+  // Robot knots first, then human knots (robot-only, human-only or robot-and-human windows).
+  b.input.robot = std::span<const Knot>(window_, static_cast<std::size_t>(b.robot_knots));
+  b.input.human = std::span<const Knot>(window_ + b.robot_knots, static_cast<std::size_t>(b.knots - b.robot_knots));
+  b.input.first_index = b.first_index;
+  b.input.band_size = b.band_size;
+  b.input.time_at_first = b.time_at_first;
+  if (b.human >= 0) {
+    b.input.human_id = humans_[static_cast<std::size_t>(b.human)].human_id;
+    b.input.human_radius = humans_[static_cast<std::size_t>(b.human)].radius;
+  }
+}
+
+void BandProblem::gather(const Block& b, const double* x) {
+  // Free components from the flat vector, fixed ones from the band; interior knots in one copy.
+  for (int k = 0; k < b.knots; ++k) {
+    if (b.free_from[k] >= 0) {
+      const double* p = x + b.free_from[k];
+      window_[k] = {p[0], p[1], p[2], p[3]};
+      continue;
+    }
+    const Knot& s = *b.stored[k];
+    const int* v = b.var + 4 * k;
+    window_[k] = {v[0] >= 0 ? x[v[0]] : s.x, v[1] >= 0 ? x[v[1]] : s.y, v[2] >= 0 ? x[v[2]] : s.theta,
+                  v[3] >= 0 ? x[v[3]] : s.dt};
+  }
+}
+
+void BandProblem::gather(const Block& b, std::span<const double* const> group_values) {
+  int group_position = 0;
+  for (int k = 0; k < b.knots; ++k) {
+    const Knot& stored = *b.stored[k];
+    double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
+    const int* vars = b.var + 4 * k;
+    if (vars[3] < 0) {  // every knot with variables has a free dt
+      window_[k] = stored;
+      continue;
+    }
+    const double* g = group_values[static_cast<std::size_t>(group_position++)];
+    for (int c = 0; c < 4; ++c)
+      if (vars[c] >= 0) v[c] = g[b.knot[k].index == 0 ? 0 : c];
+    window_[k] = {v[0], v[1], v[2], v[3]};
+  }
 }
 
 bool BandProblem::evaluate(const Block& b, const double* x, std::span<const double* const> group_values,
                            double* residuals, double* full) {
-  Knot knots[kMaxWindowKnots];
   if (group_values.empty()) {
-    // Hot path (residuals, Jacobian): free components from the flat vector, fixed ones from the band.
-    for (int k = 0; k < b.knots; ++k) {
-      const Knot& s = *b.stored[k];
-      const int* v = b.var + 4 * k;
-      knots[k] = {v[0] >= 0 ? x[v[0]] : s.x, v[1] >= 0 ? x[v[1]] : s.y, v[2] >= 0 ? x[v[2]] : s.theta,
-                  v[3] >= 0 ? x[v[3]] : s.dt};
-    }
+    gather(b, x);  // hot path (residuals, Jacobian)
   } else {
-    int group_position = 0;
-    for (int k = 0; k < b.knots; ++k) {
-      const Knot& stored = *b.stored[k];
-      double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
-      const int* vars = b.var + 4 * k;
-      if (vars[3] < 0) {  // every knot with variables has a free dt
-        knots[k] = stored;
-        continue;
-      }
-      const double* g = group_values[static_cast<std::size_t>(group_position++)];
-      for (int c = 0; c < 4; ++c)
-        if (vars[c] >= 0) v[c] = g[b.knot[k].index == 0 ? 0 : c];
-      knots[k] = {v[0], v[1], v[2], v[3]};
-    }
+    gather(b, group_values);
   }
-  // Robot knots first, then human knots (robot-only, human-only or robot-and-human windows).
-  TermInput in;
-  in.robot = std::span<const Knot>(knots, static_cast<std::size_t>(b.robot_knots));
-  in.human = std::span<const Knot>(knots + b.robot_knots, static_cast<std::size_t>(b.knots - b.robot_knots));
-  in.first_index = b.first_index;
-  in.band_size = b.band_size;
-  in.time_at_first = b.time_at_first;
-  if (b.human >= 0) {
-    in.human_id = humans_[static_cast<std::size_t>(b.human)].human_id;
-    in.human_radius = humans_[static_cast<std::size_t>(b.human)].radius;
-  }
-  const BoundTerm& t = terms_[static_cast<std::size_t>(b.term)];
-  const TermSignature& sig = signatures_[static_cast<std::size_t>(b.term)];
+  return evaluate_gathered(b, residuals, full);
+}
+
+bool BandProblem::evaluate_gathered(const Block& b, double* residuals, double* full) {
   std::span<double> r(residuals, static_cast<std::size_t>(b.rows));
   if (b.constraint) {
     // The signed hard-constraint form: analytic Jacobian, no weight.
-    if (!t.term->evaluate_constraints(in, r, full)) return false;
+    if (!b.plugin->evaluate_constraints(b.input, r, full)) return false;
     for (double v : r)
       if (!std::isfinite(v)) return false;
     return true;
   }
-  const bool analytic = sig.analytic_jacobian;
-  if (!t.term->evaluate(in, r, full != nullptr && analytic ? full : nullptr)) return false;
-  if (full != nullptr && !analytic) {
-    Knot robot_scratch[kMaxWindowKnots];
-    Knot human_scratch[kMaxWindowKnots];
-    std::copy(in.robot.begin(), in.robot.end(), robot_scratch);
-    std::copy(in.human.begin(), in.human.end(), human_scratch);
-    if (!sdk::numeric_jacobian(*t.term, in, std::span<Knot>(robot_scratch, in.robot.size()),
-                               std::span<Knot>(human_scratch, in.human.size()),
-                               std::span<double>(scratch_plus_.data(), r.size()),
-                               std::span<double>(scratch_minus_.data(), r.size()), full)) {
-      return false;
-    }
+  if (full != nullptr && !b.analytic) {
+    if (!numeric_jacobian(b, r, full)) return false;
+  } else if (!b.plugin->evaluate(b.input, r, full)) {
+    return false;
   }
   for (double v : r)
     if (!std::isfinite(v)) return false;
-  // A NaN in the Jacobian shows in the solver's gradient; the residual check above is the contract.
-  const double scale = b.constraint ? 1.0 : sqrt_weight_[static_cast<std::size_t>(b.term)];
+  // A NaN in the Jacobian shows in the solver's gradient; the residual check is the contract.
+  const double scale = b.scale;
   if (scale != 1.0) {
     for (double& v : r) v *= scale;
     if (full != nullptr) {
@@ -248,9 +285,26 @@ bool BandProblem::evaluate(const Block& b, const double* x, std::span<const doub
   return true;
 }
 
-void BandProblem::set_values(std::span<const double> values) { std::copy(values.begin(), values.end(), x_.begin()); }
+// Residuals and central differences of a term without an analytic Jacobian (unweighted).
+bool BandProblem::numeric_jacobian(const Block& b, std::span<double> r, double* full) {
+  const TermInput& in = b.input;
+  if (!b.plugin->evaluate(in, r, nullptr)) return false;
+  Knot robot_scratch[kMaxWindowKnots];
+  Knot human_scratch[kMaxWindowKnots];
+  std::copy(in.robot.begin(), in.robot.end(), robot_scratch);
+  std::copy(in.human.begin(), in.human.end(), human_scratch);
+  return sdk::numeric_jacobian(
+      *b.plugin, in, std::span<Knot>(robot_scratch, in.robot.size()), std::span<Knot>(human_scratch, in.human.size()),
+      std::span<double>(scratch_plus_.data(), r.size()), std::span<double>(scratch_minus_.data(), r.size()), full);
+}
+
+void BandProblem::set_values(std::span<const double> values) {
+  std::copy(values.begin(), values.end(), x_.begin());
+  values_id_ = ++last_values_id_;
+}
 
 void BandProblem::apply_update(std::span<const double> delta) {
+  values_id_ = ++last_values_id_;
   for (std::size_t i = 0; i < x_.size(); ++i) x_[i] += delta[i];
   for (const VariableGroup& g : groups_) {
     if (g.angle_index >= 0) {
@@ -261,11 +315,41 @@ void BandProblem::apply_update(std::span<const double> delta) {
 }
 
 bool BandProblem::residuals(std::span<double> out) {
-  for (int i = 0; i < residual_blocks_; ++i) {
-    const Block& b = blocks_[static_cast<std::size_t>(i)];
-    if (!evaluate(b, x_.data(), {}, out.data() + b.row, nullptr)) return false;
+  if (jacobian_residuals_id_ == values_id_) {
+    // The Jacobian was just evaluated at these values, and the residuals with it (the same values:
+    // a term's residuals do not depend on whether its Jacobian is asked for).
+    std::copy(jacobian_residuals_.begin(), jacobian_residuals_.end(), out.begin());
+  } else {
+    // The hot loop of a solver's trial steps: residual blocks only (never constraints), no Jacobian.
+    const double* x = x_.data();
+    for (int i = 0; i < residual_blocks_; ++i) {
+      const Block& b = blocks_[static_cast<std::size_t>(i)];
+      gather(b, x);
+      const std::span<double> r(out.data() + b.row, static_cast<std::size_t>(b.rows));
+      if (!b.plugin->evaluate(b.input, r, nullptr)) return false;
+      if (b.scale != 1.0)
+        for (double& v : r) v *= b.scale;
+    }
   }
+  // One pass over all residuals: finite (the contract), and their cost, kept for cost().
+  double sum = 0.0;
+  for (const double r : out) {
+    if (!std::isfinite(r)) return false;
+    sum += r * r;
+  }
+  remember_cost(sum);
   return true;
+}
+
+void BandProblem::remember_cost(double cost) {
+  for (KnownCost& known : known_cost_) {
+    if (known.values_id == values_id_) {
+      known.cost = cost;
+      return;
+    }
+  }
+  next_known_cost_ ^= 1;  // replace the older of the two
+  known_cost_[next_known_cost_] = {values_id_, cost};
 }
 
 void BandProblem::jacobian_structure(std::span<int> rows, std::span<int> cols) const {
@@ -274,15 +358,25 @@ void BandProblem::jacobian_structure(std::span<int> rows, std::span<int> cols) c
 }
 
 bool BandProblem::jacobian_values(std::span<double> values) {
-  return fill_jacobian(0, residual_blocks_, values);
+  jacobian_residuals_id_ = 0;
+  if (!fill_jacobian(0, residual_blocks_, values)) return false;
+  jacobian_residuals_id_ = values_id_;  // residuals() may take them from here
+  return true;
 }
 
 // Jacobian entries of blocks [first, last) in the triplet order of the structure.
 bool BandProblem::fill_jacobian(int first, int last, std::span<double> values) {
   for (int i = first; i < last; ++i) {
     const Block& b = blocks_[static_cast<std::size_t>(i)];
+    // Residual blocks keep their residuals for residuals(); constraint blocks drop them.
+    double* r = b.constraint ? scratch_res_.data() : jacobian_residuals_.data() + b.row;
+    if (b.free_variables == 4 * b.knots) {
+      // Every knot variable free: the term's row-major block is the triplet order itself.
+      if (!evaluate(b, x_.data(), {}, r, values.data() + b.jac_offset)) return false;
+      continue;
+    }
     double* full = scratch_jac_.data();
-    if (!evaluate(b, x_.data(), {}, scratch_res_.data(), full)) return false;
+    if (!evaluate(b, x_.data(), {}, r, full)) return false;
     const std::vector<int>& source = b.constraint ? con_source_ : jac_source_;
     const int begin = b.jac_offset;
     const int end = begin + b.rows * b.free_variables;
@@ -295,7 +389,7 @@ int BandProblem::num_blocks() const { return residual_blocks_; }
 
 ResidualBlock BandProblem::block(int index) const {
   const Block& b = blocks_[static_cast<std::size_t>(index)];
-  return {b.row, b.rows, b.groups};
+  return {b.row, b.rows, std::span<const int>(b.groups, static_cast<std::size_t>(b.group_count))};
 }
 
 bool BandProblem::evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
@@ -305,7 +399,7 @@ bool BandProblem::evaluate_block(int index, std::span<const double* const> group
   if (!evaluate(b, x_.data(), group_values, residuals, full)) return false;
   if (jacobian == nullptr) return true;
   int total = 0;
-  for (int g : b.groups) total += groups_[static_cast<std::size_t>(g)].size;
+  for (int g = 0; g < b.group_count; ++g) total += groups_[static_cast<std::size_t>(b.groups[g])].size;
   const int columns = 4 * b.knots;
   for (int r = 0; r < b.rows; ++r) {
     int col = 0;
@@ -340,6 +434,9 @@ bool BandProblem::constraint_jacobian_values(std::span<double> values) {
 }
 
 double BandProblem::cost() {
+  // The residuals at these very values were often just evaluated (the solver's last accepted step).
+  for (const KnownCost& known : known_cost_)
+    if (known.values_id == values_id_) return known.cost;
   scratch_cost_.resize(static_cast<std::size_t>(num_residuals_));
   if (!residuals(scratch_cost_)) return std::numeric_limits<double>::quiet_NaN();
   double c = 0.0;

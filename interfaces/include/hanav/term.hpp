@@ -64,7 +64,8 @@ inline constexpr int kMaxTermResiduals = 16;  // residuals per window
 struct TermSignature {
   TermBands bands = TermBands::kRobot;
   int window = 1;      // consecutive knots read, 1..kMaxTermWindow
-  int residuals = 1;   // residuals per window, 1..kMaxTermResiduals; may change after prepare()
+  int residuals = 1;   // residuals per window, 1..kMaxTermResiduals; may change after prepare(), and
+                       // may then be 0: the term binds no window this cycle (penalty role only)
   TermPlacement placement = TermPlacement::kEveryWindow;
   bool analytic_jacobian = false;  // false: the framework differentiates numerically
   // Rows of the signed hard-constraint form offered by evaluate_constraints (0: none; a pipeline

@@ -31,23 +31,28 @@ void LmSolver::prepare_structure(const ProblemView& problem) {
   rows_.resize(static_cast<std::size_t>(nnz));
   cols_.resize(static_cast<std::size_t>(nnz));
   problem.jacobian_structure(rows_, cols_);
-  // Entries grouped by row (stable, so solvers see the problem's own order within a row).
+  // Entries grouped by row and, within a row, by column (accumulate_row relies on it); stable, so
+  // repeated (row, column) entries keep the problem's order. A band problem lists them so already.
   order_.resize(static_cast<std::size_t>(nnz));
   std::iota(order_.begin(), order_.end(), 0);
-  if (!std::is_sorted(rows_.begin(), rows_.end())) {
-    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return rows_[a] < rows_[b]; });
+  const auto before = [&](int a, int b) {
+    return rows_[a] < rows_[b] || (rows_[a] == rows_[b] && cols_[a] < cols_[b]);
+  };
+  // The common case gets a lean scan in linearize(): listed in order, no (row, column) twice.
+  plain_order_ = true;
+  for (int e = 1; e < nnz && plain_order_; ++e) plain_order_ = before(e - 1, e);
+  if (!plain_order_ && !std::is_sorted(order_.begin(), order_.end(), before)) {
+    std::stable_sort(order_.begin(), order_.end(), before);
   }
   row_begin_.assign(static_cast<std::size_t>(m_) + 1, 0);
-  for (int e : order_) ++row_begin_[static_cast<std::size_t>(rows_[e]) + 1];
+  for (int e = 0; e < nnz; ++e) ++row_begin_[static_cast<std::size_t>(rows_[e]) + 1];
   for (int r = 0; r < m_; ++r) row_begin_[r + 1] += row_begin_[r];
+  // Columns ascend within a row: its first and last entries span it.
   bandwidth_ = 0;
   for (int r = 0; r < m_; ++r) {
-    int lo = n_, hi = -1;
-    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
-      lo = std::min(lo, cols_[order_[p]]);
-      hi = std::max(hi, cols_[order_[p]]);
+    if (row_begin_[r + 1] > row_begin_[r]) {
+      bandwidth_ = std::max(bandwidth_, cols_[order_[row_begin_[r + 1] - 1]] - cols_[order_[row_begin_[r]]]);
     }
-    if (hi >= lo) bandwidth_ = std::max(bandwidth_, hi - lo);
   }
   normal_.resize(n_, bandwidth_);
   damped_.resize(n_, bandwidth_);
@@ -56,7 +61,6 @@ void LmSolver::prepare_structure(const ProblemView& problem) {
   trial_residuals_.resize(static_cast<std::size_t>(m_));
   gradient_.resize(static_cast<std::size_t>(n_));
   step_.resize(static_cast<std::size_t>(n_));
-  diagonal_.resize(static_cast<std::size_t>(n_));
 }
 
 double LmSolver::cost_of(std::span<const double> r) const {
@@ -65,17 +69,20 @@ double LmSolver::cost_of(std::span<const double> r) const {
   return c;
 }
 
+// `col` strictly increasing: the lower triangle of the row's outer product is the pairs b <= a.
 void LmSolver::accumulate_row(const int* col, const double* val, int count, double residual) {
   for (int a = 0; a < count; ++a) {
-    gradient_[static_cast<std::size_t>(col[a])] += val[a] * residual;
-    for (int b = 0; b < count; ++b)
-      if (col[b] <= col[a]) normal_.at(col[a], col[b]) += val[a] * val[b];
+    const double va = val[a];
+    gradient_[static_cast<std::size_t>(col[a])] += va * residual;
+    double* row = normal_.row(col[a]);
+    for (int b = 0; b <= a; ++b) row[col[b]] += va * val[b];
   }
 }
 
 bool LmSolver::linearize(ProblemView& problem, bool residuals_known) {
-  if (!residuals_known && !problem.residuals(residuals_)) return false;
+  // The Jacobian first: a problem may keep the residuals it computes with it (BandProblem does).
   if (!problem.jacobian_values(jac_)) return false;
+  if (!residuals_known && !problem.residuals(residuals_)) return false;
   normal_.zero();
   std::fill(gradient_.begin(), gradient_.end(), 0.0);
   constexpr int kRowBuffer = 64;
@@ -95,16 +102,32 @@ bool LmSolver::linearize(ProblemView& problem, bool residuals_known) {
       }
       continue;
     }
-    // The row's non-zero entries only (inactive penalties have zero rows: most of a band's Jacobian).
+    // The row's non-zero entries only (inactive penalties have zero rows: most of a band's Jacobian),
+    // in column order, repeated columns summed.
     int nz = 0;
+    if (plain_order_) {
+      for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+        const double v = jac_[static_cast<std::size_t>(p)];
+        if (v == 0.0) continue;
+        nz_col[nz] = cols_[static_cast<std::size_t>(p)];
+        nz_val[nz] = v;
+        ++nz;
+      }
+      if (nz > 0) accumulate_row(nz_col, nz_val, nz, rv);
+      continue;
+    }
     for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
       const int e = order_[p];
       if (jac_[e] == 0.0) continue;
+      if (nz > 0 && nz_col[nz - 1] == cols_[e]) {
+        nz_val[nz - 1] += jac_[e];
+        continue;
+      }
       nz_col[nz] = cols_[e];
       nz_val[nz] = jac_[e];
       ++nz;
     }
-    accumulate_row(nz_col, nz_val, nz, rv);
+    if (nz > 0) accumulate_row(nz_col, nz_val, nz, rv);
   }
   for (double g : gradient_) if (!std::isfinite(g)) return false;
   return true;
@@ -131,10 +154,16 @@ SolveResult LmSolver::solve(ProblemView& problem, const SolveOptions& options) {
   double mu = tau_ * std::max(max_diag, 1e-12);
   double nu = 2.0;
   SolveStatus status = SolveStatus::kMaxIterations;
+  bool linearized = true;  // J, J^T J and J^T r belong to the current values
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     if (std::chrono::steady_clock::now() >= options.deadline) {
       status = SolveStatus::kDeadline;
       break;
+    }
+    // After an accepted step, linearise only when another iteration follows (the residuals are known).
+    if (!linearized) {
+      if (!linearize(problem, true)) return finish(SolveStatus::kNumericalFailure);
+      linearized = true;
     }
     double gmax = 0.0;
     for (double g : gradient_) gmax = std::max(gmax, std::abs(g));
@@ -146,10 +175,8 @@ SolveResult LmSolver::solve(ProblemView& problem, const SolveOptions& options) {
     bool converged = false;
     for (int attempt = 0; attempt < max_retries_ && !accepted; ++attempt) {
       // (J^T J + mu I) h = -J^T r
-      damped_ = normal_;
-      for (int i = 0; i < n_; ++i) damped_.at(i, i) += mu;
       for (int i = 0; i < n_; ++i) step_[static_cast<std::size_t>(i)] = -gradient_[static_cast<std::size_t>(i)];
-      if (!damped_.factorize()) {
+      if (!damped_.factorize(normal_, mu)) {
         mu *= nu;
         nu *= 2.0;
         continue;
@@ -179,7 +206,7 @@ SolveResult LmSolver::solve(ProblemView& problem, const SolveOptions& options) {
         mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         nu = 2.0;
         residuals_.swap(trial_residuals_);  // the trial point is the new current point
-        if (!linearize(problem, true)) return finish(SolveStatus::kNumericalFailure);
+        linearized = false;
         if (decrease <= options.function_tolerance * std::max(cost, 1e-300)) converged = true;
       } else {
         problem.restore();

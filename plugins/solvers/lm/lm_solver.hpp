@@ -5,6 +5,15 @@
 // band Cholesky in O(n * bandwidth^2). The damping follows Madsen, Nielsen & Tingleff, "Methods for
 // non-linear least squares problems" (2004), §3.2 (gain ratio, mu update by max(1/3, 1-(2rho-1)^3)),
 // with up to `max_retries` damping increases per iteration as g2o's Levenberg algorithm does.
+//
+// Cost per iteration: one trial residual evaluation and one factorisation per attempt, one Jacobian
+// per accepted step — except after the last iteration's, which nothing would use. J^T J + mu I is
+// factorised straight from J^T J (no copy per attempt); the common bandwidths run unrolled kernels
+// (banded_cholesky.hpp). The Jacobian is asked for before the residuals, so that a problem may hand
+// over the residuals it computed with it (BandProblem does). Other damping rules were tried on the
+// bench problems — faster damping growth after a rejected step (MINPACK-style quadratic
+// interpolation of the cost along the step), a backtracking line search instead of a new
+// factorisation — and gave fewer rejected steps but worse final costs; Nielsen's rule stays.
 #pragma once
 
 #include <cstdint>
@@ -41,8 +50,9 @@ class LmSolver final : public Solver {
   int n_ = 0;
   int m_ = 0;
   int bandwidth_ = 0;
+  bool plain_order_ = false;  // the triplets come row by row, columns ascending, none repeated
   std::vector<int> rows_, cols_, order_, row_begin_;
-  std::vector<double> jac_, residuals_, trial_residuals_, gradient_, step_, diagonal_;
+  std::vector<double> jac_, residuals_, trial_residuals_, gradient_, step_;
   BandedMatrix normal_, damped_;
 };
 

@@ -30,6 +30,7 @@
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
+#include "terms/common/band_kinematics.hpp"
 
 namespace hanav::plugins {
 
@@ -54,9 +55,19 @@ class AccelerationTerm : public Term {
   explicit AccelerationTerm(AccelerationPart part) : part_(part) {}
 
  private:
-  // `constraint`: write the signed form (two rows per limit) instead of the penalties.
-  bool evaluate_interior(const TermInput& input, std::span<double> residuals, double* jacobian, bool constraint) const;
-  bool evaluate_boundary(const TermInput& input, std::span<double> residuals, double* jacobian, bool constraint) const;
+  // `constraint`: write the signed form (two rows per limit) instead of the penalties. `rows`: bit r
+  // set = compute limit r (theta is the last); the others are left untouched.
+  // `headings`: terms::heading_of the window's first knots (two inside the band, one at its ends).
+  static constexpr unsigned kAllRows = ~0u;
+  bool evaluate_interior(const TermInput& input, const terms::Heading* headings, std::span<double> residuals,
+                         double* jacobian, bool constraint, unsigned rows = kAllRows) const;
+  bool evaluate_boundary(const TermInput& input, const terms::Heading* headings, std::span<double> residuals,
+                         double* jacobian, bool constraint, unsigned rows = kAllRows) const;
+  // The penalty residuals alone (evaluate with a null Jacobian), bit for bit those of the above.
+  void evaluate_interior_values(const TermInput& input, const terms::Heading* headings,
+                                std::span<double> residuals) const;
+  void evaluate_boundary_values(const TermInput& input, const terms::Heading* headings,
+                                std::span<double> residuals) const;
 
   AccelerationPart part_;
   Variant variant_ = Variant::kDiffDrive;
@@ -69,6 +80,7 @@ class AccelerationTerm : public Term {
   double sqrt_weight_theta_ = 1.0;
   double epsilon_ = 0.1;       // TermCycle's default until the first prepare
   Twist2D boundary_velocity_;  // start: the measured velocity; goal: the goal velocity
+  terms::HeadingMemo heading_;  // heading_of, remembering the last knot's (see band_kinematics.hpp)
 };
 
 // TEB EdgeAcceleration(Holonomic): every three consecutive knots.

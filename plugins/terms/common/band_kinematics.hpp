@@ -20,11 +20,18 @@
 // (its derivative is then 0, which is also what central differences of the clamped function give),
 // and the gradient of ‖Δs‖ at Δs = 0 is taken as 0. The wrap of Δθ at ±π is a jump of the value,
 // as in TEB; the gradient is that of the branch.
+//
+// Residual-only evaluation (a term called with a null Jacobian, e.g. for a solver's trial step) uses
+// the `..._value` forms: the same arithmetic in the same order without the gradient, so a residual
+// is bit for bit the same with and without a Jacobian request (the term conformance suite checks it).
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <numbers>
 
 #include "hanav/sdk/penalties.hpp"
 #include "hanav/term.hpp"
@@ -58,6 +65,69 @@ inline GuardedTimeStep guarded_time_step(double dt) {
   return {kMinTimeStep, 0.0};
 }
 
+// normalize_angle (hanav/types.hpp), bit for bit, without its fmod when no wrap is needed: fmod is
+// exact, so fmod(angle + π, 2π) is angle + π itself whenever that lies in (0, 2π).
+inline double wrapped_angle(double angle) {
+  constexpr double kPi = std::numbers::pi;
+  const double shifted = angle + kPi;
+  if (shifted > 0.0 && shifted < 2.0 * kPi) return shifted - kPi;
+  return normalize_angle(angle);
+}
+
+// cos and sin of a knot's heading: the only transcendental work of the speed helpers, so a term
+// that needs a speed's value and, sometimes, its gradient computes them once and passes them to both.
+struct Heading {
+  double cos = 1.0;
+  double sin = 0.0;
+};
+inline Heading heading_of(const Knot& k) { return {std::cos(k.theta), std::sin(k.theta)}; }
+
+// heading_of with a one-entry memo, for a term whose consecutive windows share a knot (window i's
+// last knot is window i + 1's first, and the band problem evaluates a term's windows in order): over
+// a pass through the band, each heading is then computed once per term instead of once per window
+// that reads it. The result is heading_of's, bit for bit (the key is the exact bit pattern of theta).
+// It is mutable state behind a const evaluate: one term instance is not for concurrent evaluation
+// (neither is the band problem that calls it).
+class HeadingMemo {
+ public:
+  Heading operator()(const Knot& k) const {
+    const auto key = std::bit_cast<std::uint64_t>(k.theta);
+    if (!valid_ || key != key_) {
+      key_ = key;
+      value_ = heading_of(k);
+      valid_ = true;
+    }
+    return value_;
+  }
+
+ private:
+  mutable std::uint64_t key_ = 0;
+  mutable Heading value_;
+  mutable bool valid_ = false;
+};
+
+namespace detail {
+// The arc-length factor g(Δθ) = u / sin u, u = Δθ/2, and g'(Δθ) (see segment_length).
+struct ArcFactor {
+  double g = 1.0;
+  double g_prime = 0.0;
+};
+template <bool kGradient>
+inline ArcFactor arc_factor(double turn) {
+  const double u = 0.5 * turn;
+  ArcFactor f;
+  if (std::abs(u) < 1e-4) {
+    f.g = 1.0 + u * u / 6.0;
+    if constexpr (kGradient) f.g_prime = u / 6.0;
+  } else {
+    const double s = std::sin(u);
+    f.g = u / s;
+    if constexpr (kGradient) f.g_prime = (s - u * std::cos(u)) / (2.0 * s * s);
+  }
+  return f;
+}
+}  // namespace detail
+
 // ‖Δs‖ (or the arc length through both headings, see the header comment).
 inline SegmentValue segment_length(const Knot& a, const Knot& b, bool exact_arc_length) {
   const double dx = b.x - a.x;
@@ -71,36 +141,37 @@ inline SegmentValue segment_length(const Knot& a, const Knot& b, bool exact_arc_
     length.gradient[column(1, kX)] = dx / chord;
     length.gradient[column(1, kY)] = dy / chord;
   }
-  const double turn = normalize_angle(b.theta - a.theta);
-  if (!exact_arc_length || turn == 0.0) return length;
+  if (!exact_arc_length) return length;
+  const double turn = wrapped_angle(b.theta - a.theta);
+  if (turn == 0.0) return length;
   // L = chord · g(Δθ) with g = u / sin u, u = Δθ/2 (TEB: |Δθ · chord / (2 sin(Δθ/2))|; g > 0 for
   // |u| ≤ π/2). g'(Δθ) = (sin u − u cos u) / (2 sin² u); near 0 the series g ≈ 1 + u²/6, g' ≈ u/6.
-  const double u = 0.5 * turn;
-  double g = 1.0;
-  double g_prime = 0.0;
-  if (std::abs(u) < 1e-4) {
-    g = 1.0 + u * u / 6.0;
-    g_prime = u / 6.0;
-  } else {
-    const double s = std::sin(u);
-    g = u / s;
-    g_prime = (s - u * std::cos(u)) / (2.0 * s * s);
-  }
-  for (double& entry : length.gradient) entry *= g;
-  length.gradient[column(0, kTheta)] -= chord * g_prime;
-  length.gradient[column(1, kTheta)] += chord * g_prime;
-  length.value = chord * g;
+  const detail::ArcFactor f = detail::arc_factor<true>(turn);
+  for (double& entry : length.gradient) entry *= f.g;
+  length.gradient[column(0, kTheta)] -= chord * f.g_prime;
+  length.gradient[column(1, kTheta)] += chord * f.g_prime;
+  length.value = chord * f.g;
   return length;
+}
+
+// segment_length(a, b, exact_arc_length).value.
+inline double segment_length_value(const Knot& a, const Knot& b, bool exact_arc_length) {
+  const double chord = planar_norm(b.x - a.x, b.y - a.y);
+  if (!exact_arc_length) return chord;
+  const double turn = wrapped_angle(b.theta - a.theta);
+  if (turn == 0.0) return chord;
+  return chord * detail::arc_factor<false>(turn).g;
 }
 
 // TEB's signed speed: the length over the time step, signed by a steep sigmoid of the forward
 // component of Δs in a's heading.
-inline SegmentValue signed_speed(const Knot& a, const Knot& b, bool exact_arc_length) {
+// `heading_a` = heading_of(a).
+inline SegmentValue signed_speed(const Knot& a, const Knot& b, bool exact_arc_length, const Heading& heading_a) {
   const SegmentValue length = segment_length(a, b, exact_arc_length);
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double c = std::cos(a.theta);
-  const double s = std::sin(a.theta);
+  const double c = heading_a.cos;
+  const double s = heading_a.sin;
   const double forward = dx * c + dy * s;
   const double sigmoid = sdk::fast_sigmoid(100.0 * forward);
   const double denominator = 1.0 + std::abs(100.0 * forward);
@@ -122,15 +193,36 @@ inline SegmentValue signed_speed(const Knot& a, const Knot& b, bool exact_arc_le
   return speed;
 }
 
+inline SegmentValue signed_speed(const Knot& a, const Knot& b, bool exact_arc_length) {
+  return signed_speed(a, b, exact_arc_length, heading_of(a));
+}
+
+// signed_speed(a, b, exact_arc_length).value.
+inline double signed_speed_value(const Knot& a, const Knot& b, bool exact_arc_length, const Heading& heading_a) {
+  const double length = segment_length_value(a, b, exact_arc_length);
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double forward = dx * heading_a.cos + dy * heading_a.sin;
+  return length * sdk::fast_sigmoid(100.0 * forward) / guarded_time_step(a.dt).value;
+}
+inline double signed_speed_value(const Knot& a, const Knot& b, bool exact_arc_length) {
+  return signed_speed_value(a, b, exact_arc_length, heading_of(a));
+}
+
 // ω = normalize(b.theta − a.theta) / a.dt.
 inline SegmentValue turn_rate(const Knot& a, const Knot& b) {
   const GuardedTimeStep dt = guarded_time_step(a.dt);
   SegmentValue omega;
-  omega.value = normalize_angle(b.theta - a.theta) / dt.value;
+  omega.value = wrapped_angle(b.theta - a.theta) / dt.value;
   omega.gradient[column(0, kTheta)] = -1.0 / dt.value;
   omega.gradient[column(1, kTheta)] = 1.0 / dt.value;
   omega.gradient[column(0, kDt)] = -omega.value / dt.value * dt.derivative;
   return omega;
+}
+
+// turn_rate(a, b).value.
+inline double turn_rate_value(const Knot& a, const Knot& b) {
+  return wrapped_angle(b.theta - a.theta) / guarded_time_step(a.dt).value;
 }
 
 // Velocity in a's body frame (holonomic robots): forward vx, left vy.
@@ -138,11 +230,11 @@ struct BodyVelocity {
   SegmentValue vx;
   SegmentValue vy;
 };
-inline BodyVelocity body_velocity(const Knot& a, const Knot& b) {
+inline BodyVelocity body_velocity(const Knot& a, const Knot& b, const Heading& heading_a) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double c = std::cos(a.theta);
-  const double s = std::sin(a.theta);
+  const double c = heading_a.cos;
+  const double s = heading_a.sin;
   const double forward = c * dx + s * dy;
   const double left = -s * dx + c * dy;
   const GuardedTimeStep dt = guarded_time_step(a.dt);
@@ -163,6 +255,24 @@ inline BodyVelocity body_velocity(const Knot& a, const Knot& b) {
   v.vy.gradient[column(1, kX)] = -s * inv;
   v.vy.gradient[column(1, kY)] = c * inv;
   return v;
+}
+inline BodyVelocity body_velocity(const Knot& a, const Knot& b) { return body_velocity(a, b, heading_of(a)); }
+
+// body_velocity(a, b) without the gradients: {vx, vy}.
+struct BodyVelocityValue {
+  double vx = 0.0;
+  double vy = 0.0;
+};
+inline BodyVelocityValue body_velocity_value(const Knot& a, const Knot& b, const Heading& heading_a) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double c = heading_a.cos;
+  const double s = heading_a.sin;
+  const double inv = 1.0 / guarded_time_step(a.dt).value;
+  return {(c * dx + s * dy) * inv, (-s * dx + c * dy) * inv};
+}
+inline BodyVelocityValue body_velocity_value(const Knot& a, const Knot& b) {
+  return body_velocity_value(a, b, heading_of(a));
 }
 
 // A segment value placed in a wider window, its first knot at `first_knot`.

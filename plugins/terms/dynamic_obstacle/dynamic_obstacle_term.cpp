@@ -71,8 +71,8 @@ Status DynamicObstacleTerm::prepare(const TermCycle& cycle) {
       }
     }
   }
-  // Residual slots this cycle: as many as there are humans to evaluate (at least one).
-  slots_ = std::max(1, std::min(max_obstacles_, static_cast<int>(humans_.size())));
+  // Residual slots this cycle: as many as there are humans to evaluate.
+  slots_ = std::min(max_obstacles_, static_cast<int>(humans_.size()));  // 0: no window this cycle
   if (humans_.empty() || band.size() < 3) return Status::ok();
 
   double time = band[0].dt;  // t_1; TEB AddEdgesDynamicObstacles accumulates ΔT the same way
@@ -107,25 +107,26 @@ bool DynamicObstacleTerm::evaluate(const TermInput& input, std::span<double> res
     const double dy = p.y - (h.y + t * h.vy);
     const double centre_distance = planar_norm(dx, dy);
     const double d = centre_distance - robot_radius_ - h.radius;
-    const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
-    const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
+    const int row = slots_ + k;
     residuals[static_cast<std::size_t>(k)] =
         sqrt_weight_obstacle_ * sdk::penalty_bound_from_below(d, min_obstacle_dist_, epsilon_);
-    if (jacobian != nullptr) {
-      const double de0 =
-          sqrt_weight_obstacle_ * terms::penalty_bound_from_below_derivative(d, min_obstacle_dist_, epsilon_);
-      jacobian[k * kKnotSize + 0] = de0 * ux;
-      jacobian[k * kKnotSize + 1] = de0 * uy;
-    }
     if (inflated_) {
-      const int row = slots_ + k;
       residuals[static_cast<std::size_t>(row)] =
           sqrt_weight_inflation_ * sdk::penalty_bound_from_below(d, inflation_dist_, 0.0);
-      if (jacobian != nullptr) {
-        const double de1 = sqrt_weight_inflation_ * terms::penalty_bound_from_below_derivative(d, inflation_dist_, 0.0);
-        jacobian[row * kKnotSize + 0] = de1 * ux;
-        jacobian[row * kKnotSize + 1] = de1 * uy;
-      }
+    }
+    if (jacobian == nullptr) continue;
+    const double de0 =
+        sqrt_weight_obstacle_ * terms::penalty_bound_from_below_derivative(d, min_obstacle_dist_, epsilon_);
+    const double de1 =
+        inflated_ ? sqrt_weight_inflation_ * terms::penalty_bound_from_below_derivative(d, inflation_dist_, 0.0) : 0.0;
+    if (de0 == 0.0 && de1 == 0.0) continue;  // clear of both distances: the rows stay zero
+    const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
+    const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
+    jacobian[k * kKnotSize + 0] = de0 * ux;
+    jacobian[k * kKnotSize + 1] = de0 * uy;
+    if (inflated_) {
+      jacobian[row * kKnotSize + 0] = de1 * ux;
+      jacobian[row * kKnotSize + 1] = de1 * uy;
     }
   }
   for (const double r : residuals)

@@ -46,10 +46,12 @@ bool KinematicsDiffDriveTerm::evaluate(const TermInput& input, std::span<double>
   const Knot& b = input.robot[1];
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double ca = std::cos(a.theta);
-  const double sa = std::sin(a.theta);
-  const double cb = std::cos(b.theta);
-  const double sb = std::sin(b.theta);
+  const terms::Heading heading_a = heading_(a);
+  const terms::Heading heading_b = heading_(b);
+  const double ca = heading_a.cos;
+  const double sa = heading_a.sin;
+  const double cb = heading_b.cos;
+  const double sb = heading_b.sin;
   const double arc = (ca + cb) * dy - (sa + sb) * dx;
   const double forward = dx * ca + dy * sa;
   residuals[0] = sqrt_weight_nh_ * std::abs(arc);

@@ -17,6 +17,7 @@
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
+#include "terms/common/band_kinematics.hpp"
 
 namespace hanav::plugins {
 
@@ -31,6 +32,7 @@ class KinematicsDiffDriveTerm final : public Term {
  private:
   double sqrt_weight_nh_ = 1.0;
   double sqrt_weight_forward_drive_ = 1.0;
+  terms::HeadingMemo heading_;  // cos, sin of the last knot (the next window's first; band_kinematics.hpp)
 };
 
 }  // namespace hanav::plugins

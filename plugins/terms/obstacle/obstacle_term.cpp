@@ -101,8 +101,9 @@ Status ObstacleTerm::prepare(const TermCycle& cycle) {
   const double heading_x = std::cos(robot.theta);
   const double heading_y = std::sin(robot.theta);
   for (int my = cells.min_y; my < cells.max_y; ++my) {
+    const std::uint8_t* row = map.cells().data() + map.index(0, static_cast<unsigned>(my));
     for (int mx = cells.min_x; mx < cells.max_x; ++mx) {
-      if (map.at(static_cast<unsigned>(mx), static_cast<unsigned>(my)) != cost::kLethal) continue;
+      if (row[mx] != cost::kLethal) continue;
       const Point2D c = map.map_to_world(mx, my);
       const double dx = c.x - robot.x;
       const double dy = c.y - robot.y;
@@ -111,7 +112,8 @@ Status ObstacleTerm::prepare(const TermCycle& cycle) {
     }
   }
 
-  // 2. Association per interior knot.
+  // 2. Association per interior knot, looking only at the obstacles within reach of each knot.
+  buckets_.build(points_, robot_radius_ + min_obstacle_dist_ * std::max(force_inclusion_factor_, cutoff_factor_));
   for (std::size_t i = 1; i + 1 < band.size(); ++i) {
     associate(band[i], knots_[i]);
     slots_ = std::max(slots_, knots_[i].count);
@@ -127,24 +129,46 @@ void ObstacleTerm::associate(const Knot& knot, KnotObstacles& out) {
   candidates_.clear();
   Candidate left{std::numeric_limits<double>::max(), -1};
   Candidate right{std::numeric_limits<double>::max(), -1};
-  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
-    const Point2D& c = points_[static_cast<std::size_t>(j)];
-    const double dx = c.x - knot.x;
-    const double dy = c.y - knot.y;
-    const double d = planar_norm(dx, dy) - robot_radius_;
-    if (d < force_distance) {
-      candidates_.push_back({d, j});
-      continue;
-    }
-    if (d > cutoff_distance) continue;
-    Candidate& side = hx * dy - hy * dx > 0.0 ? left : right;
-    if (d < side.distance) side = {d, j};
-  }
-  if (left.point >= 0) candidates_.push_back(left);
-  if (right.point >= 0) candidates_.push_back(right);
+  // Nearest first, ties by index: the order does not depend on the order the buckets are visited in.
   const auto nearer = [](const Candidate& a, const Candidate& b) {
     return a.distance < b.distance || (a.distance == b.distance && a.point < b.point);
   };
+  // Obstacles beyond both the inclusion and the cutoff distance are never attached, so the buckets
+  // around the knot hold every candidate. They come nearest first: once a bucket is farther than the
+  // inclusion distance and than the best obstacle on either side, no later one can be attached.
+  // A point farther (centre to centre) than `beyond` is neither forced in nor nearer than the best
+  // on either side: it is skipped on its squared distance, with a margin for rounding.
+  double beyond2 = 0.0;
+  const auto update_beyond = [&] {
+    const double t =
+        std::max(std::min(std::max(left.distance, right.distance), cutoff_distance), force_distance) + robot_radius_;
+    beyond2 = (t * (1.0 + 1e-9) + 1e-9) * (t * (1.0 + 1e-9) + 1e-9);
+  };
+  update_beyond();
+  buckets_.for_each_bucket_nearest_first(knot.x, knot.y, [&](double gap, std::span<const int> indices) {
+    const double least = gap * (1.0 - 1e-12) - 1e-12 - robot_radius_;  // <= d of every point in it
+    if (least >= force_distance && least > std::max(left.distance, right.distance)) return false;
+    for (const int j : indices) {
+      const Point2D& c = points_[static_cast<std::size_t>(j)];
+      const double dx = c.x - knot.x;
+      const double dy = c.y - knot.y;
+      if (dx * dx + dy * dy > beyond2) continue;
+      const double d = planar_norm(dx, dy) - robot_radius_;
+      if (d < force_distance) {
+        candidates_.push_back({d, j});
+        continue;
+      }
+      if (d > cutoff_distance) continue;
+      Candidate& side = hx * dy - hy * dx > 0.0 ? left : right;
+      if (nearer({d, j}, side)) {
+        side = {d, j};
+        update_beyond();
+      }
+    }
+    return true;
+  });
+  if (left.point >= 0) candidates_.push_back(left);
+  if (right.point >= 0) candidates_.push_back(right);
   const std::size_t keep = std::min(candidates_.size(), static_cast<std::size_t>(max_per_knot_));
   std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(keep), candidates_.end(),
                     nearer);
@@ -166,10 +190,6 @@ bool ObstacleTerm::evaluate(const TermInput& input, std::span<double> residuals,
     const double dy = p.y - c.y;
     const double centre_distance = planar_norm(dx, dy);
     const double d = centre_distance - robot_radius_;
-    // d d / d (x, y): the unit vector from the obstacle to the knot (0 on top of it).
-    const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
-    const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
-
     double e0 = sdk::penalty_bound_from_below(d, min_obstacle_dist_, epsilon_);
     double de0 = terms::penalty_bound_from_below_derivative(d, min_obstacle_dist_, epsilon_);
     if (shaped && e0 > 0.0) {
@@ -178,19 +198,23 @@ bool ObstacleTerm::evaluate(const TermInput& input, std::span<double> residuals,
       e0 = min_obstacle_dist_ * std::pow(ratio, cost_exponent_);
     }
     residuals[static_cast<std::size_t>(k)] = sqrt_weight_obstacle_ * e0;
-    if (jacobian != nullptr) {
-      jacobian[k * kKnotSize + 0] = sqrt_weight_obstacle_ * de0 * ux;
-      jacobian[k * kKnotSize + 1] = sqrt_weight_obstacle_ * de0 * uy;
-    }
+    const int row = slots_ + k;
     if (inflated_) {
-      const int row = slots_ + k;
       residuals[static_cast<std::size_t>(row)] =
           sqrt_weight_inflation_ * sdk::penalty_bound_from_below(d, inflation_dist_, 0.0);
-      if (jacobian != nullptr) {
-        const double de1 = sqrt_weight_inflation_ * terms::penalty_bound_from_below_derivative(d, inflation_dist_, 0.0);
-        jacobian[row * kKnotSize + 0] = de1 * ux;
-        jacobian[row * kKnotSize + 1] = de1 * uy;
-      }
+    }
+    if (jacobian == nullptr) continue;
+    const double de1 =
+        inflated_ ? sqrt_weight_inflation_ * terms::penalty_bound_from_below_derivative(d, inflation_dist_, 0.0) : 0.0;
+    if (de0 == 0.0 && de1 == 0.0) continue;  // clear of both distances: the rows stay zero
+    // d d / d (x, y): the unit vector from the obstacle to the knot (0 on top of it).
+    const double ux = centre_distance > 0.0 ? dx / centre_distance : 0.0;
+    const double uy = centre_distance > 0.0 ? dy / centre_distance : 0.0;
+    jacobian[k * kKnotSize + 0] = sqrt_weight_obstacle_ * de0 * ux;
+    jacobian[k * kKnotSize + 1] = sqrt_weight_obstacle_ * de0 * uy;
+    if (inflated_) {
+      jacobian[row * kKnotSize + 0] = de1 * ux;
+      jacobian[row * kKnotSize + 1] = de1 * uy;
     }
   }
   for (const double r : residuals)

@@ -41,6 +41,7 @@
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
 #include "terms/common/penalty_derivatives.hpp"
+#include "terms/common/point_buckets.hpp"
 
 namespace hanav::plugins {
 
@@ -86,6 +87,7 @@ class ObstacleTerm final : public Term {
   std::vector<Point2D> points_;        // obstacle centres of this cycle
   std::vector<KnotObstacles> knots_;   // indexed by knot
   std::vector<Candidate> candidates_;  // scratch of associate()
+  terms::PointBuckets buckets_;        // points_ by position, for associate()
 };
 
 }  // namespace hanav::plugins

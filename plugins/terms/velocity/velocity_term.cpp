@@ -1,5 +1,6 @@
 #include "velocity_term.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -106,36 +107,53 @@ Status VelocityTerm::prepare(const TermCycle& cycle) {
 bool VelocityTerm::evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const {
   const Knot& a = input.robot[0];
   const Knot& b = input.robot[1];
-  const SegmentValue omega = terms::turn_rate(a, b);
+  const terms::Heading heading_a = terms::heading_of(a);  // shared by the value and the gradient
+  if (!evaluate_values(a, b, heading_a, residuals)) return false;
+  if (jacobian == nullptr) return true;
+  // A penalty is zero exactly where its slope is: only rows with a non-zero residual have a gradient
+  // (the speed and turn rate are recomputed with it, to the same values); the others are zero rows.
+  std::fill_n(jacobian, residuals.size() * static_cast<std::size_t>(2 * kKnotSize), 0.0);
   const int theta_row = variant_ == Variant::kHolonomic ? 2 : 1;
-  residuals[theta_row] = sqrt_weight_theta_ * sdk::penalty_bound_to_interval(omega.value, max_vel_theta_, epsilon_);
-  if (jacobian != nullptr) {
+  if (residuals[static_cast<std::size_t>(theta_row)] != 0.0) {
+    const SegmentValue omega = terms::turn_rate(a, b);
     write_row(jacobian, theta_row,
               sqrt_weight_theta_ * penalty_bound_to_interval_derivative(omega.value, max_vel_theta_, epsilon_), omega);
   }
-
   if (variant_ == Variant::kDiffDrive) {
-    const SegmentValue v = terms::signed_speed(a, b, exact_arc_length_);
-    residuals[0] =
-        sqrt_weight_x_ * sdk::penalty_bound_to_interval(v.value, -max_vel_x_backwards_, max_vel_x_, epsilon_);
-    if (jacobian != nullptr) {
-      write_row(
-          jacobian, 0,
-          sqrt_weight_x_ * penalty_bound_to_interval_derivative(v.value, -max_vel_x_backwards_, max_vel_x_, epsilon_),
-          v);
-    }
+    if (residuals[0] == 0.0) return true;
+    const SegmentValue v = terms::signed_speed(a, b, exact_arc_length_, heading_a);
+    write_row(
+        jacobian, 0,
+        sqrt_weight_x_ * penalty_bound_to_interval_derivative(v.value, -max_vel_x_backwards_, max_vel_x_, epsilon_), v);
   } else {
-    const terms::BodyVelocity v = terms::body_velocity(a, b);
-    residuals[0] =
-        sqrt_weight_x_ * sdk::penalty_bound_to_interval(v.vx.value, -max_vel_x_backwards_, max_vel_x_, epsilon_);
-    residuals[1] = sqrt_weight_y_ * sdk::penalty_bound_to_interval(v.vy.value, max_vel_y_, 0.0);
-    if (jacobian != nullptr) {
+    if (residuals[0] == 0.0 && residuals[1] == 0.0) return true;
+    const terms::BodyVelocity v = terms::body_velocity(a, b, heading_a);
+    if (residuals[0] != 0.0) {
       write_row(jacobian, 0,
                 sqrt_weight_x_ *
                     penalty_bound_to_interval_derivative(v.vx.value, -max_vel_x_backwards_, max_vel_x_, epsilon_),
                 v.vx);
+    }
+    if (residuals[1] != 0.0) {
       write_row(jacobian, 1, sqrt_weight_y_ * penalty_bound_to_interval_derivative(v.vy.value, max_vel_y_, 0.0), v.vy);
     }
+  }
+  return true;
+}
+
+// The residuals alone (and all of them for a trial step): the same values as the gradient forms give.
+bool VelocityTerm::evaluate_values(const Knot& a, const Knot& b, const terms::Heading& heading_a,
+                                   std::span<double> residuals) const {
+  const double omega = terms::turn_rate_value(a, b);
+  const int theta_row = variant_ == Variant::kHolonomic ? 2 : 1;
+  residuals[theta_row] = sqrt_weight_theta_ * sdk::penalty_bound_to_interval(omega, max_vel_theta_, epsilon_);
+  if (variant_ == Variant::kDiffDrive) {
+    const double v = terms::signed_speed_value(a, b, exact_arc_length_, heading_a);
+    residuals[0] = sqrt_weight_x_ * sdk::penalty_bound_to_interval(v, -max_vel_x_backwards_, max_vel_x_, epsilon_);
+  } else {
+    const terms::BodyVelocityValue v = terms::body_velocity_value(a, b, heading_a);
+    residuals[0] = sqrt_weight_x_ * sdk::penalty_bound_to_interval(v.vx, -max_vel_x_backwards_, max_vel_x_, epsilon_);
+    residuals[1] = sqrt_weight_y_ * sdk::penalty_bound_to_interval(v.vy, max_vel_y_, 0.0);
   }
   for (const double r : residuals)
     if (!std::isfinite(r)) return false;

@@ -24,6 +24,10 @@
 
 namespace hanav::plugins {
 
+namespace terms {
+struct Heading;  // terms/common/band_kinematics.hpp
+}  // namespace terms
+
 class VelocityTerm final : public Term {
  public:
   enum class Variant : std::uint8_t { kDiffDrive, kHolonomic };
@@ -39,6 +43,9 @@ class VelocityTerm final : public Term {
   [[nodiscard]] Variant variant() const { return variant_; }
 
  private:
+  // The residuals alone: all of evaluate() without a Jacobian, its first step with one.
+  bool evaluate_values(const Knot& a, const Knot& b, const terms::Heading& heading_a,
+                       std::span<double> residuals) const;
   Variant variant_ = Variant::kDiffDrive;
   bool exact_arc_length_ = false;
   double max_vel_x_ = 0.0;

@@ -1,7 +1,8 @@
 // Unit tests of the `acceleration`, `acceleration_start` and `acceleration_goal` terms: signatures,
 // zero at constant velocity, hand-computed penalties (interior factor 2, boundary without it, the
 // start and goal velocities from the cycle), the holonomic variant, the analytic Jacobian against
-// central differences at seeded random knots, and finite output for degenerate knots.
+// central differences at seeded random knots, finite output for degenerate knots, and the same
+// results whatever order the windows are evaluated in.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,6 +209,38 @@ TEST(AccelerationTerm, DegenerateKnotsGiveFiniteOutput) {
 TEST(AccelerationTerm, NanInputIsANumericFailure) {
   const Fixture f(AccelerationPart::kInterior);
   EXPECT_FALSE(f.at({{0, 0, 0, 1.0}, {0.5, 0, std::nan(""), 1.0}, {1.0, 0, 0, 0}}).ok);
+}
+
+// The interior term remembers the last heading it computed, and computes gradients only for rows
+// whose penalty is active: windows of a band in any order, with and without a Jacobian, give the same
+// residuals (and Jacobians) as a fresh term evaluating each window alone.
+TEST(AccelerationTerm, WindowsInAnyOrderGiveTheSameResults) {
+  hanav::testing::RandomKnots random(43);
+  for (const bool holonomic : {false, true}) {
+    // A gentle curve at constant speed (limits kept) with a few short time steps (limits violated).
+    std::vector<Knot> band;
+    for (int i = 0; i < 30; ++i) {
+      band.push_back({0.2 * i + random.uniform(-0.01, 0.01), 0.004 * i * i, 0.04 * i + random.uniform(-0.02, 0.02),
+                      i % 5 == 0 ? 0.05 : 0.5});
+    }
+    const Fixture walked(AccelerationPart::kInterior, {}, holonomic);
+    const auto window = [&](std::size_t i) { return std::vector<Knot>{band[i], band[i + 1], band[i + 2]}; };
+    std::vector<hanav::testing::Evaluation> in_order;
+    int zero_rows = 0;
+    for (std::size_t i = 0; i + 2 < band.size(); ++i) {
+      in_order.push_back(walked.at(window(i), true));
+      for (const double r : in_order.back().residuals) zero_rows += r == 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(zero_rows, 5);  // inactive rows were exercised
+    for (std::size_t n = 0; n < in_order.size(); ++n) {
+      const std::size_t i = (n * 11) % in_order.size();  // 11 and 28 are coprime
+      const Fixture fresh(AccelerationPart::kInterior, {}, holonomic);
+      EXPECT_EQ(walked.at(window(i)).residuals, in_order[i].residuals) << "window " << i;
+      const auto e = fresh.at(window(i), true);
+      EXPECT_EQ(e.residuals, in_order[i].residuals) << "window " << i;
+      EXPECT_EQ(e.jacobian, in_order[i].jacobian) << "window " << i;
+    }
+  }
 }
 
 }  // namespace

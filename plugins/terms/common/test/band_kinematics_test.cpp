@@ -1,14 +1,18 @@
 // Unit tests of the shared term helpers: values of the segment kinematics on hand-computed cases,
 // their gradients against central differences at seeded random segments, finite output for
-// degenerate segments, and the penalty derivatives on each branch.
+// degenerate segments, the penalty derivatives on each branch, and the fast forms (value-only
+// helpers, wrapped_angle, HeadingMemo) against the forms they stand in for, bit for bit.
 #include "terms/common/band_kinematics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numbers>
+#include <vector>
 
 #include "terms/common/penalty_derivatives.hpp"
 #include "testing/term_harness.hpp"
@@ -119,6 +123,84 @@ TEST(PenaltyDerivatives, SlopeOfEachBranch) {
   EXPECT_EQ(terms::penalty_bound_from_below_derivative(0.30, 0.3, 0.01), -1.0);
   EXPECT_EQ(terms::penalty_bound_from_above_derivative(0.28, 0.3, 0.01), 0.0);
   EXPECT_EQ(terms::penalty_bound_from_above_derivative(0.30, 0.3, 0.01), 1.0);
+}
+
+}  // namespace
+
+namespace {
+
+// Residual-only evaluation relies on the value forms giving exactly the gradient forms' values.
+TEST(BandKinematics, ValueFormsAreBitForBitTheGradientFormsValues) {
+  hanav::testing::RandomKnots random(11);
+  for (int trial = 0; trial < 500; ++trial) {
+    // Every fourth segment turns by more than pi, so that the wrap is exercised too.
+    const double turn = trial % 4 == 0 ? random.uniform(3.2, 6.0) : 0.0;
+    auto knots = random.chain(2, random.uniform(0.0, 0.6), random.uniform(-3.0, 3.0));
+    knots[1].theta += turn;
+    const Knot& a = knots[0];
+    const Knot& b = knots[1];
+    const terms::Heading heading = terms::heading_of(a);
+    for (const bool exact : {false, true}) {
+      EXPECT_EQ(terms::segment_length_value(a, b, exact), terms::segment_length(a, b, exact).value);
+      EXPECT_EQ(terms::signed_speed_value(a, b, exact), terms::signed_speed(a, b, exact).value);
+      EXPECT_EQ(terms::signed_speed_value(a, b, exact, heading), terms::signed_speed(a, b, exact).value);
+      const terms::SegmentValue with_heading = terms::signed_speed(a, b, exact, heading);
+      const terms::SegmentValue plain = terms::signed_speed(a, b, exact);
+      EXPECT_EQ(with_heading.value, plain.value);
+      for (int k = 0; k < 8; ++k) EXPECT_EQ(with_heading.gradient[k], plain.gradient[k]);
+    }
+    EXPECT_EQ(terms::turn_rate_value(a, b), terms::turn_rate(a, b).value);
+    const terms::BodyVelocity v = terms::body_velocity(a, b);
+    EXPECT_EQ(terms::body_velocity_value(a, b).vx, v.vx.value);
+    EXPECT_EQ(terms::body_velocity_value(a, b).vy, v.vy.value);
+    EXPECT_EQ(terms::body_velocity_value(a, b, heading).vx, v.vx.value);
+    EXPECT_EQ(terms::body_velocity(a, b, heading).vy.gradient[2], v.vy.gradient[2]);
+  }
+}
+
+TEST(BandKinematics, WrappedAngleIsNormalizeAngleBitForBit) {
+  const double pi = std::numbers::pi;
+  std::vector<double> angles = {0.0,
+                                -0.0,
+                                pi,
+                                -pi,
+                                2 * pi,
+                                -2 * pi,
+                                3 * pi,
+                                -3 * pi,
+                                1e-300,
+                                -1e-300,
+                                1e10,
+                                -1e10,
+                                0.5,
+                                -0.5,
+                                std::nextafter(pi, 0.0),
+                                std::nextafter(pi, 4.0),
+                                std::nextafter(-pi, 0.0),
+                                std::nextafter(-pi, -4.0)};
+  hanav::testing::RandomKnots random(3);
+  for (int i = 0; i < 2000; ++i) angles.push_back(random.uniform(-20.0, 20.0));
+  for (const double a : angles) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(terms::wrapped_angle(a)),
+              std::bit_cast<std::uint64_t>(hanav::normalize_angle(a)))
+        << "angle " << a;
+  }
+  EXPECT_TRUE(std::isnan(terms::wrapped_angle(std::nan(""))));
+}
+
+TEST(BandKinematics, HeadingMemoGivesHeadingOfBitForBit) {
+  const terms::HeadingMemo memo;
+  hanav::testing::RandomKnots random(5);
+  std::vector<double> thetas = {0.0, -0.0, 0.0, 1.0, 1.0, -2.0, 1.0};
+  for (int i = 0; i < 200; ++i) thetas.push_back(i % 3 == 0 ? thetas.back() : random.uniform(-4.0, 4.0));
+  for (const double theta : thetas) {
+    const Knot k{0.0, 0.0, theta, 0.0};
+    const terms::Heading expected = terms::heading_of(k);
+    const terms::Heading got = memo(k);
+    // Bit patterns: sin(-0) is -0, which a comparison of values would not tell from sin(+0).
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(got.cos), std::bit_cast<std::uint64_t>(expected.cos)) << theta;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(got.sin), std::bit_cast<std::uint64_t>(expected.sin)) << theta;
+  }
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 // Unit tests of the `kinematics_diff_drive` term: zero on circular arcs and straight lines, the
 // hand-computed arc violation and backward penalty, the analytic Jacobian against central
-// differences at seeded random knots, and finite output for degenerate knots.
+// differences at seeded random knots, finite output for degenerate knots, and the same results
+// whatever order the windows are evaluated in (the term remembers its last heading).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "kinematics_diff_drive_term.hpp"
 #include "testing/fake_host.hpp"
@@ -109,6 +111,26 @@ TEST(KinematicsDiffDriveTerm, DegenerateKnotsGiveFiniteOutput) {
   EXPECT_EQ(coincident.residuals[0], 0.0);
   EXPECT_EQ(coincident.residuals[1], 0.0);
   EXPECT_FALSE(f.at({1, 1, std::nan(""), 0.3}, {2, 1, 0.5, 0}).ok);
+}
+
+// The term remembers the last heading it computed (the next window's first knot): the windows of a
+// band give the same residuals and Jacobians in any order, and the same as a fresh term each.
+TEST(KinematicsDiffDriveTerm, WindowsInAnyOrderGiveTheSameResults) {
+  hanav::testing::RandomKnots random(41);
+  const std::vector<Knot> band = random.chain(24, 0.3, 0.4);
+  const Fixture walked;
+  std::vector<hanav::testing::Evaluation> in_order;
+  for (std::size_t i = 0; i + 1 < band.size(); ++i) in_order.push_back(walked.at(band[i], band[i + 1], i % 2 == 0));
+  for (std::size_t n = 0; n < in_order.size(); ++n) {
+    const std::size_t i = (n * 7) % in_order.size();  // a permutation: 7 and 23 are coprime
+    const Fixture fresh;
+    for (const auto* f : {&walked, &fresh}) {
+      const auto e = f->at(band[i], band[i + 1], i % 2 == 0);
+      ASSERT_TRUE(e.ok);
+      EXPECT_EQ(e.residuals, in_order[i].residuals) << "window " << i;
+      EXPECT_EQ(e.jacobian, in_order[i].jacobian) << "window " << i;
+    }
+  }
 }
 
 }  // namespace

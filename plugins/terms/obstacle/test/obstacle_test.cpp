@@ -1,14 +1,17 @@
 // Unit tests of the `obstacle` term: residual layout, hand-computed clearance and inflation
 // penalties, TEB's non-legacy association (forced inclusion, cutoff, closest left and right with the
 // corrected side test, nearest-first cap), the costmap filters (behind the robot, reach of the band),
-// the analytic Jacobian against central differences, and degenerate input.
+// the analytic Jacobian against central differences, degenerate input, and the association's bucket
+// search against a plain scan of every obstacle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "hanav/costmap.hpp"
+#include "hanav/sdk/random.hpp"
 #include "obstacle_term.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -271,6 +274,77 @@ TEST(ObstacleTerm, KnotOnTopOfAnObstacleIsFinite) {
   // A band of coincident knots.
   f.prepare(&map, std::vector<Knot>(5, Knot{1.0, 0.0, 0.0, 0.0}));
   EXPECT_TRUE(f.at(2, {1.0, 0.0, 0.0, 0.0}, true).all_finite());
+}
+
+// TEB's association rule written as the plain scan of every obstacle (the term searches buckets
+// and stops early): forced within min_obstacle_dist * force_inclusion, else the nearest on each side
+// within min_obstacle_dist * cutoff, nearest first, ties by obstacle index, at most `keep`.
+std::vector<Point2D> associate_by_scan(std::span<const Point2D> points, const Knot& knot, double force, double cutoff,
+                                       std::size_t keep) {
+  struct Candidate {
+    double distance;
+    int point;
+  };
+  const auto nearer = [](const Candidate& a, const Candidate& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.point < b.point);
+  };
+  std::vector<Candidate> candidates;
+  Candidate left{1e300, -1};
+  Candidate right{1e300, -1};
+  for (int j = 0; j < static_cast<int>(points.size()); ++j) {
+    const double dx = points[static_cast<std::size_t>(j)].x - knot.x;
+    const double dy = points[static_cast<std::size_t>(j)].y - knot.y;
+    const double d = hanav::planar_norm(dx, dy) - kRadius;
+    if (d < force) {
+      candidates.push_back({d, j});
+    } else if (d <= cutoff) {
+      Candidate& side = std::cos(knot.theta) * dy - std::sin(knot.theta) * dx > 0.0 ? left : right;
+      if (nearer({d, j}, side)) side = {d, j};
+    }
+  }
+  if (left.point >= 0) candidates.push_back(left);
+  if (right.point >= 0) candidates.push_back(right);
+  std::sort(candidates.begin(), candidates.end(), nearer);
+  std::vector<Point2D> out;
+  for (std::size_t k = 0; k < std::min(keep, candidates.size()); ++k)
+    out.push_back(points[static_cast<std::size_t>(candidates[k].point)]);
+  return out;
+}
+
+TEST(ObstacleTerm, AssociationMatchesAScanOfEveryObstacle) {
+  hanav::sdk::Random rng(31);
+  int attached = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    hanav::Costmap map = empty_map();
+    // Scattered cells and a wall, so that knots see many obstacles on both sides at once.
+    for (int i = 0; i < 30 + 20 * (trial % 4); ++i) set_lethal(map, rng.uniform(-2.9, 2.9), rng.uniform(-2.9, 2.9));
+    const double wall_y = rng.uniform(-2.0, 2.0);
+    for (double x = -2.9; x < 2.9; x += 0.1) set_lethal(map, x, wall_y);
+    const double force_factor = trial % 3 == 0 ? 0.0 : rng.uniform(0.5, 3.0);
+    const double cutoff_factor = rng.uniform(1.0, 8.0);
+    const int keep = trial % 2 == 0 ? 4 : 8;
+    Fixture f({{"association_force_inclusion_factor", force_factor},
+               {"association_cutoff_factor", cutoff_factor},
+               {"max_obstacles_per_knot", keep},
+               {"inflation_dist", keep == 8 ? 0.0 : 0.6}});
+    std::vector<Knot> band;
+    for (int i = 0; i < 12; ++i)
+      band.push_back({rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-3.2, 3.2), 0.3});
+    f.prepare(&map, band);
+    for (int i = 1; i + 1 < static_cast<int>(band.size()); ++i) {
+      const std::vector<Point2D> expected =
+          associate_by_scan(f.term.obstacle_points(), band[static_cast<std::size_t>(i)], 0.3 * force_factor,
+                            0.3 * cutoff_factor, static_cast<std::size_t>(keep));
+      const auto got = f.term.associated(i);
+      ASSERT_EQ(got.size(), expected.size()) << "trial " << trial << " knot " << i;
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        EXPECT_EQ(got[k].x, expected[k].x) << "trial " << trial << " knot " << i << " slot " << k;
+        EXPECT_EQ(got[k].y, expected[k].y) << "trial " << trial << " knot " << i << " slot " << k;
+      }
+      attached += static_cast<int>(got.size());
+    }
+  }
+  EXPECT_GT(attached, 300);  // the comparison saw plenty of associations
 }
 
 }  // namespace
