@@ -81,6 +81,32 @@ class SpeedLimitTerm final : public hanav::Term {
 };
 
 // A constraint no band can meet (g = 1 > 0 everywhere): the planner must refuse the result.
+// A term with nothing to do after prepare (as dynamic_obstacle without humans): `rows_after_prepare`
+// residuals per window; counts evaluate calls.
+class IdleTerm final : public hanav::Term {
+ public:
+  explicit IdleTerm(int rows_after_prepare) : rows_(rows_after_prepare) {}
+  hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
+  hanav::Status prepare(const hanav::TermCycle&) override {
+    prepared_ = true;
+    return {};
+  }
+  hanav::TermSignature signature() const override {
+    return {hanav::TermBands::kRobot, 1, prepared_ ? rows_ : 1, hanav::TermPlacement::kInterior, true};
+  }
+  bool evaluate(const hanav::TermInput&, std::span<double> r, double* j) const override {
+    ++calls_;
+    std::fill(r.begin(), r.end(), 0.0);
+    if (j != nullptr) std::fill_n(j, r.size() * 4, 0.0);
+    return true;
+  }
+  mutable int calls_ = 0;
+
+ private:
+  int rows_;
+  bool prepared_ = false;
+};
+
 class ImpossibleConstraintTerm final : public hanav::Term {
  public:
   hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
@@ -269,6 +295,32 @@ class BandPlannerTest : public ::testing::Test {
     const opt::PlanResult next = plan(straight_path(3.0));
     EXPECT_TRUE(next.status) << next.status.message();
   }
+
+  // The planner of SetUp plus `extra`.
+  void add_term(hanav::Term* extra) {
+    hf::PluginPtr<hanav::Solver> solver;
+    ASSERT_TRUE(registry_.create<hanav::Solver>("lm", solver));
+    hanav::Params params;
+    params.set("initial_damping", 1e-5);
+    params.set("max_retries", std::int64_t{10});
+    params.set("gradient_tolerance", 1e-10);
+    params.set("step_tolerance", 1e-12);
+    ASSERT_TRUE(solver->configure(params, host_));
+    std::vector<opt::PlannerTerm> terms;
+    speed_ = new SpeedTerm();
+    terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
+    terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
+    terms.push_back({"speed", hf::PluginPtr<hanav::Term>(speed_), 10.0, false, true});
+    terms.push_back({"extra", hf::PluginPtr<hanav::Term>(extra), 1.0, false, false});
+    ASSERT_TRUE(other_.configure({}, hanav::RobotLimits{}, std::move(terms), std::move(solver), "lm"));
+  }
+  opt::PlanResult plan_other(const hanav::Path& path) {
+    opt::PlanRequest request;
+    request.goal = path.back();
+    request.global_path = &path;
+    return other_.plan(request);
+  }
+  opt::BandPlanner other_;
 
   hf::PluginRegistry registry_;
   hf::PluginHostImpl host_{"test", hanav::RobotLimits{}};
@@ -463,3 +515,24 @@ TEST_F(BandPlannerTest, APlanThatBreaksAHardConstraintIsNeverHandedOut) {
   EXPECT_EQ(r.command.vx, 0.0);
   EXPECT_TRUE(r.band.empty());
 }
+
+namespace {
+
+TEST_F(BandPlannerTest, ATermWithNoResidualsAfterPrepareBindsNoWindow) {
+  auto* idle = new IdleTerm(0);
+  add_term(idle);
+  const opt::PlanResult r = plan_other(straight_path(3.0));
+  ASSERT_TRUE(r.status) << r.status.message();
+  EXPECT_EQ(idle->calls_, 0);
+  EXPECT_GT(r.command.vx, 0.1);
+}
+
+TEST_F(BandPlannerTest, TooManyResidualsAfterPrepareIsAFailureNotACrash) {
+  add_term(new IdleTerm(hanav::kMaxTermResiduals + 1));
+  const opt::PlanResult r = plan_other(straight_path(3.0));
+  EXPECT_FALSE(r.status);
+  EXPECT_NE(r.status.message().find("residuals per window after prepare"), std::string::npos) << r.status.message();
+  EXPECT_EQ(r.command.vx, 0.0);
+}
+
+}  // namespace
