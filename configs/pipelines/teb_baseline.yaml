@@ -9,7 +9,9 @@
 #
 # min_obstacle_dist 0.1 m is CoHAN's "close_indoors" setting (mission_spec.md §1.8): the paper's
 # scenarios have 1.0-1.1 m doors and gaps, which the default 0.3 m (a 1.28 m opening for a 0.34 m
-# robot) cannot pass at all.
+# robot) cannot pass at all. max_samples 100 (TEB's default is 500) caps the band at a 30 s horizon at
+# dt_ref 0.3 s, far beyond the 3 m look-ahead: a robot that must wait a long time (the band stretches
+# in time) keeps 3-5 ms cycles instead of 15-20 ms.
 hanav_pipeline: 1
 name: teb_baseline
 description: TEB with humans as constant-velocity dynamic obstacles (no social terms, no modes)
@@ -31,7 +33,7 @@ nodes:
   local_planner:
     kind: band_planner
     inputs: {costmap: local_costmap, path: global_planner}
-    params: {dt_ref: 0.3, dt_hysteresis: 0.1, inner_iterations: 5, outer_iterations: 4, penalty_epsilon: 0.1}
+    params: {dt_ref: 0.3, dt_hysteresis: 0.1, max_samples: 100, inner_iterations: 5, outer_iterations: 4, penalty_epsilon: 0.1}
     solver: {plugin: lm}
     terms:
       - {plugin: velocity}

@@ -23,7 +23,7 @@ nodes:
   local_planner:
     kind: band_planner
     inputs: {costmap: local_costmap, path: global_planner}
-    params: {dt_ref: 0.3, dt_hysteresis: 0.1, inner_iterations: 5, outer_iterations: 4, penalty_epsilon: 0.1}
+    params: {dt_ref: 0.3, dt_hysteresis: 0.1, max_samples: 100, inner_iterations: 5, outer_iterations: 4, penalty_epsilon: 0.1}
     solver: {plugin: lm}
     terms:
       - {plugin: velocity}
