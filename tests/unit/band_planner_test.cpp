@@ -259,7 +259,9 @@ class BandPlannerTest : public ::testing::Test {
     ASSERT_TRUE(registry_.load_search_path(path).empty());
     configure_planner();
   }
-  void configure_planner(hanav::RobotLimits robot = {}) {
+  // The planner of these tests (smooth, time, speed terms and lm), plus `extra` when given, into
+  // `target` (default: planner_).
+  void configure_planner(hanav::RobotLimits robot = {}, hanav::Term* extra = nullptr, opt::BandPlanner* target = nullptr) {
     robot.max_vel_y = 0.0;
     hf::PluginPtr<hanav::Solver> solver;
     ASSERT_TRUE(registry_.create<hanav::Solver>("lm", solver));
@@ -274,7 +276,8 @@ class BandPlannerTest : public ::testing::Test {
     terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
     terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
     terms.push_back({"speed", hf::PluginPtr<hanav::Term>(speed_), 10.0, false, true});
-    ASSERT_TRUE(planner_.configure({}, robot, std::move(terms), std::move(solver), "lm"));
+    if (extra != nullptr) terms.push_back({"extra", hf::PluginPtr<hanav::Term>(extra), 1.0, false, false});
+    ASSERT_TRUE((target != nullptr ? *target : planner_).configure({}, robot, std::move(terms), std::move(solver), "lm"));
   }
   opt::PlanResult plan(const hanav::Path& path, hanav::Pose2D robot = {0, 0, 0}) {
     opt::PlanRequest request;
@@ -296,24 +299,7 @@ class BandPlannerTest : public ::testing::Test {
     EXPECT_TRUE(next.status) << next.status.message();
   }
 
-  // The planner of SetUp plus `extra`.
-  void add_term(hanav::Term* extra) {
-    hf::PluginPtr<hanav::Solver> solver;
-    ASSERT_TRUE(registry_.create<hanav::Solver>("lm", solver));
-    hanav::Params params;
-    params.set("initial_damping", 1e-5);
-    params.set("max_retries", std::int64_t{10});
-    params.set("gradient_tolerance", 1e-10);
-    params.set("step_tolerance", 1e-12);
-    ASSERT_TRUE(solver->configure(params, host_));
-    std::vector<opt::PlannerTerm> terms;
-    speed_ = new SpeedTerm();
-    terms.push_back({"smooth", hf::PluginPtr<hanav::Term>(new SmoothTerm()), 1.0, false, false});
-    terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
-    terms.push_back({"speed", hf::PluginPtr<hanav::Term>(speed_), 10.0, false, true});
-    terms.push_back({"extra", hf::PluginPtr<hanav::Term>(extra), 1.0, false, false});
-    ASSERT_TRUE(other_.configure({}, hanav::RobotLimits{}, std::move(terms), std::move(solver), "lm"));
-  }
+  void add_term(hanav::Term* extra) { configure_planner({}, extra, &other_); }
   opt::PlanResult plan_other(const hanav::Path& path) {
     opt::PlanRequest request;
     request.goal = path.back();
