@@ -26,7 +26,6 @@ struct Job {
 };
 
 struct Result {
-  bool done = false;
   double wall_s = 0.0;       // this run's wall time (episode, companion run, files)
   double simulated_s = 0.0;  // simulated time of the episode
   Status status;
@@ -121,7 +120,6 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
         r.expectations = std::move(outcome.expectations);
       }
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      r.done = true;
       progress.tick();
     }
   };
