@@ -7,6 +7,13 @@
 // structure stays, so a warm solve only copies values in and out.
 //
 // Costs: Ceres reports 0.5 * sum r^2; this solver reports sum r^2 like every hanav solver.
+// Iterations: `max_iterations` counts accepted steps, as in `lm`; up to `max_retries` rejected
+// trial steps in a row are tried before the solve stops (AcceptedStepLimit below).
+// Trust region: with `warm_trust_region` a solve starts from the radius the previous solve ended
+// with (the band planner solves nearly the same problem again and again, cycle after cycle and
+// outer iteration after outer iteration); Ceres otherwise starts every solve at 1e4, a nearly
+// undamped Gauss-Newton step on the column-scaled band problem, and spends most of the band
+// planner's 5 inner iterations shrinking the radius again (issue #15, docs/results/solvers.md).
 // Status: CONVERGENCE -> converged; NO_CONVERGENCE -> max_iterations, or deadline when the time
 // budget (`max_solver_time_in_seconds` = time left until the deadline) ran out first; residuals
 // that cannot be evaluated at the start (checked before Ceres runs) or FAILURE (an evaluation
@@ -20,6 +27,7 @@
 // Jacobian that turns NaN at an accepted step); that is Ceres' own logging, not ours to silence.
 #pragma once
 
+#include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
 #include <string>
@@ -30,6 +38,34 @@
 #include "hanav/solver.hpp"
 
 namespace hanav::plugins::ceres_solver {
+
+// Counts Ceres iterations the way every hanav solver does (solver.hpp: max_iterations counts
+// accepted steps): Ceres counts a rejected trial step as an iteration too, so with the band
+// planner's 5 inner iterations a solve that starts with too large a trust region (every solve
+// starts at `initial_trust_region_radius`) stopped after 5 rejected steps and left the band as it
+// was, cycle after cycle (issue #15). Stops Ceres after `limit` accepted steps, or after `retries`
+// rejected steps in a row (no acceptable step: converged, as `lm` says).
+class AcceptedStepLimit final : public ::ceres::IterationCallback {
+ public:
+  void reset(int limit, int retries) {
+    limit_ = limit;
+    retries_ = retries;
+    accepted_ = 0;
+    rejected_in_a_row_ = 0;
+    retries_exhausted_ = false;
+  }
+  ::ceres::CallbackReturnType operator()(const ::ceres::IterationSummary& summary) override;
+  [[nodiscard]] int accepted() const { return accepted_; }
+  [[nodiscard]] bool reached_limit() const { return accepted_ >= limit_; }
+  [[nodiscard]] bool retries_exhausted() const { return retries_exhausted_; }
+
+ private:
+  int limit_ = 0;
+  int retries_ = 1;
+  int accepted_ = 0;
+  int rejected_in_a_row_ = 0;
+  bool retries_exhausted_ = false;
+};
 
 class CeresSolver final : public Solver {
  public:
@@ -49,6 +85,11 @@ class CeresSolver final : public Solver {
 
   bool configured_ = false;
   ::ceres::Solver::Options options_;
+  AcceptedStepLimit step_limit_;
+  int max_retries_ = 10;
+  bool warm_trust_region_ = true;
+  double initial_radius_ = 1e4;   // Ceres' initial_trust_region_radius, from the parameters
+  double next_radius_ = 1e4;      // where the next solve starts (the last solve's final radius)
   CeresModel model_;
   int builds_ = 0;
   std::string last_invalid_reason_;

@@ -57,6 +57,9 @@ ParamSchema IpoptSolver::schema() {
       ParamSpec::string("hessian", "gauss_newton")
           .one_of({"gauss_newton", "limited_memory"})
           .doc("Lagrangian Hessian: 2 J^T J (+ constraint curvature) passed as exact, or Ipopt's L-BFGS"),
+      ParamSpec::real("hessian_damping", 1e-3)
+          .range(0.0, 1e6)
+          .doc("with gauss_newton: add this times max diag(2 J^T J) to the Hessian's diagonal (Levenberg damping)"),
       ParamSpec::boolean("constraint_curvature", true)
           .doc("with gauss_newton: add the constraints' curvature by finite differences of their Jacobian"),
   };
@@ -84,6 +87,7 @@ Status IpoptSolver::configure(const Params& params, PluginHost& /*host*/) {
   std::istringstream no_option_file;
   if (app_->Initialize(no_option_file) != Ipopt::Solve_Succeeded) return Status::internal("Ipopt failed to initialise");
   nlp_ = new ProblemNlp();
+  nlp_->set_damping(exact_hessian_ ? params.real("hessian_damping") : 0.0);
   configured_ = true;
   return Status::ok();
 }

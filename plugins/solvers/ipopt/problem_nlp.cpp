@@ -56,14 +56,20 @@ bool ProblemNlp::prepare(ProblemView& view, bool exact_hessian, bool constraint_
   final_x_.resize(static_cast<std::size_t>(n_));
 
   if (exact_hessian_) {
+    // The diagonal is always in the structure (for the damping), even for a variable no residual reads.
+    std::vector<std::pair<int, int>> extra;
     if (constraint_curvature_ && constraints_ > 0) {
       curvature_.build(n_, constraints_, con_rows_, con_cols_);
-      hessian_.build(n_, jac_rows_, jac_cols_, curvature_.pattern());
-      curvature_.bind(hessian_);
+      extra.assign(curvature_.pattern().begin(), curvature_.pattern().end());
     } else {
       curvature_.build(n_, 0, {}, {});
-      hessian_.build(n_, jac_rows_, jac_cols_);
     }
+    for (int i = 0; i < n_; ++i) extra.emplace_back(i, i);
+    hessian_.build(n_, jac_rows_, jac_cols_, extra);
+    if (constraint_curvature_ && constraints_ > 0) curvature_.bind(hessian_);
+    diagonal_.resize(static_cast<std::size_t>(n_));
+    gradient_.assign(static_cast<std::size_t>(n_), 0.0);
+    for (int i = 0; i < n_; ++i) diagonal_[static_cast<std::size_t>(i)] = hessian_.entry_of(i, i);
   }
   structured_ = true;
   return true;
@@ -199,6 +205,22 @@ bool ProblemNlp::eval_h(Index n, const Number* x, bool new_x, Number obj_factor,
   // f = sum r^2: Gauss-Newton Hessian 2 J^T J, then the constraints' curvature (see the header).
   const std::span<double> out(values, static_cast<std::size_t>(nele_hess));
   hessian_.values(jac_values_, 2.0 * obj_factor, out);
+  if (damping_ > 0.0 && ensure_residuals()) {
+    // Levenberg (1944): H + mu I keeps the step short where J^T J is nearly singular (inactive
+    // hinge penalties leave whole directions with almost no curvature; the undamped Gauss-Newton
+    // step is then metres long and Ipopt's line search backtracks it to nothing, issue #15). The
+    // gradient factor makes mu vanish at a stationary point, after Fan & Yuan (2005), who let the
+    // Levenberg-Marquardt parameter follow the size of the residual.
+    double max_diagonal = 0.0;
+    for (const int e : diagonal_) max_diagonal = std::max(max_diagonal, out[static_cast<std::size_t>(e)]);
+    std::fill(gradient_.begin(), gradient_.end(), 0.0);
+    for (std::size_t k = 0; k < jac_values_.size(); ++k)
+      gradient_[static_cast<std::size_t>(jac_cols_[k])] += 2.0 * jac_values_[k] * residuals_[static_cast<std::size_t>(jac_rows_[k])];
+    double gradient_norm = 0.0;
+    for (const double g : gradient_) gradient_norm = std::max(gradient_norm, std::abs(g));
+    const double mu = damping_ * max_diagonal * std::min(1.0, gradient_norm);
+    for (const int e : diagonal_) out[static_cast<std::size_t>(e)] += mu;
+  }
   if (m == 0 || lambda == nullptr) return true;
   return curvature_.add(*view_, std::span<const double>(x, static_cast<std::size_t>(n)),
                         std::span<const double>(lambda, static_cast<std::size_t>(m)), out);

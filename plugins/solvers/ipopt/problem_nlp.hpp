@@ -36,6 +36,10 @@ class ProblemNlp final : public Ipopt::TNLP {
   // Cold when the structure changed (allocates), else cheap. False when the view's Jacobian
   // structure names rows or columns outside its dimensions.
   bool prepare(ProblemView& view, bool exact_hessian, bool constraint_curvature);
+  // Levenberg damping of the Gauss-Newton Hessian: mu = `damping` * max diag(2 J^T J) *
+  // min(1, |grad f|_inf) is added to every diagonal entry (0: none); it fades out near a
+  // stationary point, so the fast local convergence stays. Takes effect from the next eval_h.
+  void set_damping(double damping) { damping_ = damping; }
   // True when the last `prepare` rebuilt the structures (a new view or structure version).
   [[nodiscard]] bool structure_changed() const { return structure_changed_; }
   // Per solve: the wall-clock deadline checked after every iteration.
@@ -90,6 +94,9 @@ class ProblemNlp final : public Ipopt::TNLP {
   std::vector<double> jac_values_, residuals_;
   GaussNewtonHessian hessian_;
   ConstraintCurvature curvature_;
+  std::vector<int> diagonal_;  // entry of (i, i) in hessian_ for every variable i
+  std::vector<double> gradient_;  // scratch for the damping
+  double damping_ = 0.0;
   bool residuals_valid_ = false;
   bool jacobian_valid_ = false;
 
