@@ -1,17 +1,22 @@
-// `hanav eval SCENARIO... [--pipeline P]... [--repetitions N] [--out DIR] [--jobs N] [--set k=v]... [--json]`:
-// scenarios × pipelines × repetitions (seed + k), in parallel over the cores; summary.md/csv/json,
-// per-run files and plots, report.html. --json prints summary.json to standard output.
+// `hanav eval SCENARIO... [--pipeline P]... [--variant NAME:K=V,...]... [--repetitions N] [--out DIR] [--jobs N]
+// [--set k=v]... [--json]`: scenarios × pipelines × variants × repetitions (seed + k), in parallel over the
+// cores; summary.md/csv/json, per-run files and plots, report.html. --json prints summary.json to standard
+// output. Runs whose pipeline uses a plugin that is not thread-safe (SolverCapabilities::thread_safe) never
+// run at the same time as each other; the others run beside them.
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <optional>
 #include <fstream>
 #include <mutex>
 #include <thread>
 
 #include "framework/app/commands.hpp"
 #include "framework/app/scenario_runs.hpp"
+#include "framework/app/variants.hpp"
 #include "framework/core/log.hpp"
 #include "framework/eval/report.hpp"
 #include "framework/eval/summary.hpp"
@@ -21,8 +26,54 @@ namespace {
 
 struct Job {
   std::size_t scenario = 0;
-  std::size_t pipeline = 0;  // index into the scenario's pipelines
+  std::size_t pipeline = 0;  // index into the scenario's pipeline runs
   std::uint64_t seed = 0;
+  bool exclusive = false;    // uses a plugin that is not thread-safe: never two such runs at once
+};
+
+// One pipeline as eval runs it: a file, or a file with a variant's overrides.
+struct PipelineRun {
+  PipelineSpec spec;
+  std::string label;                   // "name" or "name/variant": rows, folders, records
+  std::vector<std::string> overrides;  // the variant's KEY=VALUE texts
+  bool thread_safe = true;
+};
+
+// Hands out jobs in order, but never two exclusive ones at the same time (a worker that finds only
+// exclusive jobs left while one runs waits for it).
+class JobQueue {
+ public:
+  explicit JobQueue(const std::vector<Job>& jobs) : jobs_(jobs), taken_(jobs.size(), false) {}
+  std::optional<std::size_t> take() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      while (first_ < jobs_.size() && taken_[first_]) ++first_;
+      if (first_ == jobs_.size()) return std::nullopt;
+      for (std::size_t i = first_; i < jobs_.size(); ++i) {
+        if (taken_[i] || (jobs_[i].exclusive && exclusive_busy_)) continue;
+        taken_[i] = true;
+        exclusive_busy_ = exclusive_busy_ || jobs_[i].exclusive;
+        return i;
+      }
+      changed_.wait(lock);
+    }
+  }
+  void done(std::size_t i) {
+    if (!jobs_[i].exclusive) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      exclusive_busy_ = false;
+    }
+    changed_.notify_all();
+  }
+
+ private:
+  const std::vector<Job>& jobs_;
+  std::vector<bool> taken_;
+  std::size_t first_ = 0;
+  bool exclusive_busy_ = false;
+  std::mutex mutex_;
+  std::condition_variable changed_;
 };
 
 struct Result {
@@ -75,19 +126,36 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   Diagnostics diagnostics;
   SplitOverrides overrides;
   split_overrides(eval_options.sets, overrides, diagnostics);
+  std::vector<Variant> variants;
+  parse_variants(eval_options.variants, variants, diagnostics);
   ScratchDir scratch;
   std::vector<LoadedScenario> scenarios;
-  std::vector<std::vector<PipelineSpec>> pipelines;  // per scenario
+  std::vector<std::vector<PipelineRun>> pipelines;  // per scenario
   for (const std::string& file : eval_options.scenarios) {
     if (!diagnostics.empty()) break;
     std::optional<LoadedScenario> loaded = load_scenario_for_run(file, overrides.scenario, registry, scratch.path(), diagnostics);
     if (!loaded) continue;
-    std::vector<PipelineSpec> specs;
+    std::vector<PipelineRun> runs;
     const std::vector<std::string> files = eval_options.pipelines.empty() ? std::vector<std::string>{""} : eval_options.pipelines;
-    for (const std::string& p : files)
-      if (auto spec = load_pipeline_for(*loaded, p, overrides.pipeline, registry, diagnostics)) specs.push_back(std::move(*spec));
+    for (const std::string& p : files) {
+      if (variants.empty()) {
+        if (auto spec = load_pipeline_for(*loaded, p, overrides.pipeline, registry, diagnostics))
+          runs.push_back({std::move(*spec), "", {}, true});
+        continue;
+      }
+      for (const Variant& v : variants) {
+        std::vector<Override> all = overrides.pipeline;
+        all.insert(all.end(), v.overrides.begin(), v.overrides.end());
+        if (auto spec = load_pipeline_for(*loaded, p, all, registry, diagnostics))
+          runs.push_back({std::move(*spec), v.name, v.texts, true});
+      }
+    }
+    for (PipelineRun& run : runs) {
+      run.label = run.label.empty() ? run.spec.name : run.spec.name + "/" + run.label;
+      run.thread_safe = runs_in_threads(run.spec, registry);
+    }
     scenarios.push_back(std::move(*loaded));
-    pipelines.push_back(std::move(specs));
+    pipelines.push_back(std::move(runs));
   }
   if (!diagnostics.empty()) {
     fmt::print(stderr, "{}", diagnostics.format());
@@ -97,24 +165,27 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   std::vector<Job> jobs;
   for (std::size_t s = 0; s < scenarios.size(); ++s)
     for (std::size_t p = 0; p < pipelines[s].size(); ++p)
-      for (int k = 0; k < eval_options.repetitions; ++k) jobs.push_back({s, p, scenarios[s].scenario.run.seed + static_cast<std::uint64_t>(k)});
+      for (int k = 0; k < eval_options.repetitions; ++k)
+        jobs.push_back({s, p, scenarios[s].scenario.run.seed + static_cast<std::uint64_t>(k), !pipelines[s][p].thread_safe});
   const std::filesystem::path out_dir = eval_options.out;
   std::vector<Result> results(jobs.size());
-  std::atomic<std::size_t> next{0};
+  JobQueue queue(jobs);
   Progress progress(jobs.size());
   const auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+    for (std::optional<std::size_t> taken = queue.take(); taken; taken = queue.take()) {
+      const std::size_t i = *taken;
       const Job& job = jobs[i];
       const LoadedScenario& sc = scenarios[job.scenario];
-      const PipelineSpec& pipeline = pipelines[job.scenario][job.pipeline];
+      const PipelineRun& pipeline = pipelines[job.scenario][job.pipeline];
       RunOutcome outcome;
       Result& r = results[i];
       const auto t0 = std::chrono::steady_clock::now();
-      r.status = run_once(sc, pipeline, registry, job.seed, outcome);
+      r.status = run_once(sc, pipeline.spec, registry, job.seed, outcome);
+      queue.done(i);
       r.simulated_s = outcome.log.end_time;
       if (r.status) {
-        r.status = write_run_files(outcome, sc.world.map, out_dir / run_folder(sc.scenario.name, pipeline.name, job.seed));
-        r.record = {sc.scenario.name, pipeline.name, job.seed, outcome.metrics, outcome.expectations_held,
+        r.status = write_run_files(outcome, sc.world.map, out_dir / run_folder(sc.scenario.name, pipeline.label, job.seed));
+        r.record = {sc.scenario.name, pipeline.label, pipeline.overrides, job.seed, outcome.metrics, outcome.expectations_held,
                     sim::to_string(outcome.log.end)};
         r.end_reason = outcome.log.end_reason;
         r.expectations = std::move(outcome.expectations);

@@ -59,6 +59,7 @@ struct EvalCommandOptions {
   std::string out = "eval";
   int jobs = 0;                        // 0: one per core
   std::vector<std::string> sets;
+  std::vector<std::string> variants;   // NAME:KEY=VALUE[,KEY=VALUE...]
   bool json = false;
 };
 int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval);

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--out", evaluation.out, "output folder (default: eval)");
   eval_cmd->add_option("--jobs", evaluation.jobs, "parallel runs (default: one per core)")->check(CLI::Range(1, 256));
   eval_cmd->add_option("--set", evaluation.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
+  eval_cmd->add_option("--variant", evaluation.variants,
+                       "NAME:KEY=VALUE[,KEY=VALUE...]: run every pipeline once per variant with these pipeline overrides "
+                       "(rows labelled pipeline/NAME); repeatable");
   eval_cmd->add_flag("--json", evaluation.json, "summary.json on standard output");
 
   // Later issues: the commands exist now and say honestly what they wait for.

@@ -8,6 +8,7 @@
 #include "framework/eval/log_io.hpp"
 #include "framework/eval/plots.hpp"
 #include "framework/eval/summary.hpp"
+#include "hanav/solver.hpp"
 
 namespace hanav::framework::app {
 
@@ -56,6 +57,16 @@ std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, cons
   std::optional<PipelineSpec> spec = load_pipeline(file, overrides, registry, diagnostics);
   if (spec) sim::fit_pipeline(*spec, loaded.scenario, loaded.world);
   return spec;
+}
+
+bool runs_in_threads(const PipelineSpec& pipeline, const PluginRegistry& registry) {
+  for (const NodeSpec& node : pipeline.nodes) {
+    if (!node.solver) continue;
+    PluginPtr<Solver> solver;
+    if (!registry.create<Solver>(node.solver->plugin, solver)) return false;  // unknown: assume the worst
+    if (!solver->capabilities().thread_safe) return false;
+  }
+  return true;
 }
 
 Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, const PluginRegistry& registry, std::uint64_t seed,

@@ -35,6 +35,10 @@ std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, cons
                                               const std::vector<Override>& overrides, const PluginRegistry& registry,
                                               Diagnostics& diagnostics);
 
+// False when a plugin of the pipeline may not run in several threads of one process (a solver whose
+// capabilities say thread_safe = false).
+bool runs_in_threads(const PipelineSpec& pipeline, const PluginRegistry& registry);
+
 struct RunOutcome {
   sim::EpisodeLog log;
   eval::EpisodeMetrics metrics;

@@ -93,6 +93,7 @@ std::vector<GroupSummary> aggregate(const std::vector<RunRecord>& records) {
       groups.push_back({});
       groups.back().scenario = r.scenario;
       groups.back().pipeline = r.pipeline;
+      groups.back().overrides = r.overrides;
       members.emplace_back();
     }
     members[i].push_back(&r);
@@ -155,11 +156,14 @@ std::string summary_markdown(const std::vector<GroupSummary>& groups) {
 }
 
 std::string summary_csv(const std::vector<GroupSummary>& groups) {
-  std::string out = "scenario,pipeline,repetitions,success_rate,collisions,collision_rate,expectations_held";
+  std::string out = "scenario,pipeline,overrides,repetitions,success_rate,collisions,collision_rate,expectations_held";
   for (const std::string& name : numeric_metric_names()) out += fmt::format(",{0}_mean,{0}_std", name);
   out += "\n";
   for (const GroupSummary& g : groups) {
-    out += fmt::format("{},{},{},{},{},{},{}", csv_field(g.scenario), csv_field(g.pipeline), g.repetitions,
+    std::string overrides;
+    for (const std::string& o : g.overrides) overrides += (overrides.empty() ? "" : ";") + o;
+    out += fmt::format("{},{},{},{},{},{},{},{}", csv_field(g.scenario), csv_field(g.pipeline), csv_field(overrides),
+                       g.repetitions,
                        fixed(g.success_rate, 6), g.collisions, fixed(g.collision_rate, 6), g.expectations_held);
     for (const MetricStats& s : g.metrics) out += fmt::format(",{},{}", fixed(s.mean, 6), fixed(s.std, 6));
     out += "\n";
@@ -173,6 +177,7 @@ std::string summary_json(const std::vector<GroupSummary>& groups) {
     Json record;
     record["scenario"] = g.scenario;
     record["pipeline"] = g.pipeline;
+    record["overrides"] = g.overrides;
     record["repetitions"] = g.repetitions;
     record["success_rate"] = g.success_rate;
     record["collisions"] = g.collisions;

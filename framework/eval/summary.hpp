@@ -28,7 +28,8 @@ namespace hanav::framework::eval {
 
 struct RunRecord {
   std::string scenario;
-  std::string pipeline;
+  std::string pipeline;                 // "name", or "name/variant" for a --variant run
+  std::vector<std::string> overrides;   // the variant's KEY=VALUE pipeline overrides (empty: none)
   std::uint64_t seed = 0;
   EpisodeMetrics metrics;
   bool expectations_held = false;
@@ -45,6 +46,7 @@ struct MetricStats {
 struct GroupSummary {
   std::string scenario;
   std::string pipeline;
+  std::vector<std::string> overrides;  // of the group's runs (one variant: the same for all)
   int repetitions = 0;
   int successes = 0;
   double success_rate = 0.0;

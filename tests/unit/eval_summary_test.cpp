@@ -126,17 +126,17 @@ TEST(EvalSummary, CsvHasOneRowPerGroupAndAMeanStdPairPerMetric) {
     lines.push_back(csv.substr(start, end - start));
   }
   ASSERT_EQ(lines.size(), 4U);
-  EXPECT_EQ(lines[0].rfind("scenario,pipeline,repetitions,success_rate,collisions,collision_rate,expectations_held,"
+  EXPECT_EQ(lines[0].rfind("scenario,pipeline,overrides,repetitions,success_rate,collisions,collision_rate,expectations_held,"
                            "time_to_goal_mean,time_to_goal_std,path_length_mean,path_length_std,",
                            0),
             0U)
       << lines[0];
   const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
-  EXPECT_EQ(columns(lines[0]), 7 + 2 * static_cast<long>(ev::numeric_metric_names().size()));
+  EXPECT_EQ(columns(lines[0]), 8 + 2 * static_cast<long>(ev::numeric_metric_names().size()));
   for (const std::string& line : lines) EXPECT_EQ(columns(line), columns(lines[0])) << line;
-  EXPECT_EQ(lines[1].rfind("corridor,cohan,3,0.666667,2,0.333333,2,12.000000,2.828427,2.000000,1.000000,", 0), 0U)
+  EXPECT_EQ(lines[1].rfind("corridor,cohan,,3,0.666667,2,0.333333,2,12.000000,2.828427,2.000000,1.000000,", 0), 0U)
       << lines[1];
-  EXPECT_EQ(lines[3].rfind("corridor,teb,1,0.000000,1,1.000000,0,,,4.000000,0.000000,", 0), 0U) << lines[3];
+  EXPECT_EQ(lines[3].rfind("corridor,teb,,1,0.000000,1,1.000000,0,,,4.000000,0.000000,", 0), 0U) << lines[3];
 }
 
 TEST(EvalSummary, EpisodeJsonHasEveryMetricsKey) {

@@ -81,6 +81,10 @@ struct SolverCapabilities {
   bool least_squares = true;   // minimises a sum of squared residuals
   bool bounds = false;         // honours variable bounds
   bool constraints = false;    // honours inequality constraints
+  // Several instances may solve at the same time in threads of one process. False when the
+  // backend keeps process-wide state (Ipopt with Debian's sequential MUMPS): `hanav eval --jobs N`
+  // then runs the episodes that use it one at a time.
+  bool thread_safe = true;
 };
 
 struct SolveOptions {

@@ -42,7 +42,9 @@ class IpoptSolver final : public Solver {
   IpoptSolver();
   ~IpoptSolver() override;
   Status configure(const Params& params, PluginHost& host) override;
-  [[nodiscard]] SolverCapabilities capabilities() const override { return {true, true, true}; }
+  // Not thread-safe: Debian's sequential MUMPS (libmumps-seq) keeps process-wide state; two solves
+  // in two threads crash it (`PB allocation in DMUMPS_LOAD_INIT`, issue #15).
+  [[nodiscard]] SolverCapabilities capabilities() const override { return {true, true, true, false}; }
   SolveResult solve(ProblemView& problem, const SolveOptions& options) override;
 
   // Ipopt's own return code of the last solve (for tests and diagnostics).
