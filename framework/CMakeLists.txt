@@ -13,6 +13,7 @@ add_library(hanav_framework STATIC
   optim/band.cpp
   optim/band_problem.cpp
   optim/band_planner.cpp
+  optim/liveness.cpp
   bench/bench_problems.cpp
   bench/bench_runner.cpp
   pipeline/pipeline.cpp

@@ -24,6 +24,7 @@ add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run
 hanav_unit_test(layered_costmap_test unit/layered_costmap_test.cpp)
 add_subdirectory(integration)
 hanav_unit_test(band_planner_test unit/band_planner_test.cpp)
+hanav_unit_test(liveness_test unit/liveness_test.cpp)
 target_compile_definitions(band_planner_test PRIVATE HANAV_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}")
 add_dependencies(band_planner_test hanav_lm hanav_ipopt hanav_velocity hanav_acceleration hanav_time_optimal)
 add_subdirectory(benchmarks)

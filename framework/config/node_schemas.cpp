@@ -45,6 +45,16 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::integer("feasibility_check_poses", 5).range(0, 1000).doc("first poses checked on the costmap"),
       ParamSpec::integer("control_look_ahead_poses", 1).range(1, 100).doc("poses used to compute the command"),
       ParamSpec::real("solve_budget_ms", 50.0).unit("ms").range(0.1, 10000.0).doc("deadline of one solve"),
+      // The liveness guard (framework/optim/liveness.hpp; docs/band_planner.md).
+      ParamSpec::boolean("liveness_guard", true).doc("report stalled / oscillating plans and re-initialise the band"),
+      ParamSpec::real("stall_timeout_s", 10.0).unit("s").range(0.5, 1e4).doc("no progress for this long is a stall"),
+      ParamSpec::real("stall_progress_distance", 0.2).unit("m").range(0.01, 100.0).doc("path shortening that counts as progress"),
+      ParamSpec::real("wait_human_distance", 2.5).unit("m").range(0.0, 100.0)
+          .doc("a human this close to the robot or its band is a reason to wait (no stall, no oscillation)"),
+      ParamSpec::real("oscillation_window_s", 10.0).unit("s").range(0.5, 1e4).doc("commands looked at for oscillation"),
+      ParamSpec::real("oscillation_v_eps", 0.1).range(0.0, 1.0).doc("oscillating below this mean |v| / max_vel_x"),
+      ParamSpec::real("oscillation_omega_eps", 0.1).range(0.0, 1.0).doc("and below this mean |omega| / max_vel_theta"),
+      ParamSpec::integer("oscillation_sign_changes", 2).range(1, 1000).doc("with at least this many sign changes"),
   };
   return schema;
 }

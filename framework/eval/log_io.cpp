@@ -64,6 +64,8 @@ std::string events_csv(const sim::EpisodeLog& log) {
     const std::string what = c.object == 0 ? std::string("obstacle") : fmt::format("human {}", c.object);
     rows.push_back({c.t, 1, fmt::format("{},contact,{},{}", num(c.t), c.object, what)});
   }
+  for (const sim::PlannerEvent& e : log.planner_events)
+    rows.push_back({e.t, 1, fmt::format("{},{},,{}", num(e.t), to_string(e.code), csv_field(e.message))});
   for (const sim::HumanOutcome& h : log.human_outcomes) {
     if (!h.has_goal || !std::isfinite(h.reached_time)) continue;
     rows.push_back({h.reached_time, 2, fmt::format("{},human_goal,{},reached its goal", num(h.reached_time), h.id)});

@@ -42,6 +42,14 @@ BandPlannerSettings BandPlannerSettings::from(const Params& p) {
   s.feasibility_check_poses = static_cast<int>(p.integer("feasibility_check_poses"));
   s.control_look_ahead_poses = static_cast<int>(p.integer("control_look_ahead_poses"));
   s.solve_budget_ms = p.real("solve_budget_ms");
+  s.liveness.enabled = p.boolean("liveness_guard");
+  s.liveness.stall_timeout_s = p.real("stall_timeout_s");
+  s.liveness.progress_distance = p.real("stall_progress_distance");
+  s.liveness.wait_distance = p.real("wait_human_distance");
+  s.liveness.oscillation_window_s = p.real("oscillation_window_s");
+  s.liveness.oscillation_v_eps = p.real("oscillation_v_eps");
+  s.liveness.oscillation_omega_eps = p.real("oscillation_omega_eps");
+  s.liveness.oscillation_sign_changes = static_cast<int>(p.integer("oscillation_sign_changes"));
   return s;
 }
 
@@ -53,6 +61,7 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   solver_ = std::move(solver);
   solver_name_ = std::move(solver_name);
   band_.clear();
+  liveness_.configure(settings_.liveness, robot_);
   if (!solver_) return Status::invalid("band planner: no solver");
   if (settings_.max_samples < settings_.min_samples) {
     return Status::invalid("band planner: max_samples must not be below min_samples");
@@ -86,7 +95,18 @@ PlanResult BandPlanner::fail(PlanResult result, Status status) {
   return result;
 }
 
-void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
+bool BandPlanner::human_in_the_way(const PlanRequest& request) const {
+  if (request.world == nullptr) return false;
+  const double r = settings_.liveness.wait_distance;
+  for (const HumanTrack& h : request.world->humans) {
+    if (planar_norm(h.pose.x - request.robot.pose.x, h.pose.y - request.robot.pose.y) < r) return true;
+    for (const Knot& k : band_)
+      if (planar_norm(h.pose.x - k.x, h.pose.y - k.y) < r) return true;
+  }
+  return false;
+}
+
+double BandPlanner::local_path(const PlanRequest& request, Path& out) const {
   // The robot pose, then the global path up to the look-ahead distance (TEB pruneGlobalPlan /
   // transformGlobalPlan: skip the part already behind the robot, the nearest point first).
   const Path& path = *request.global_path;
@@ -99,6 +119,8 @@ void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
       nearest = i;
     }
   }
+  double remaining = 0.0;
+  for (std::size_t i = nearest + 1; i < path.size(); ++i) remaining += planar_norm(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
   out.clear();
   out.push_back(request.robot.pose);
   double travelled = 0.0;
@@ -120,6 +142,7 @@ void BandPlanner::local_path(const PlanRequest& request, Path& out) const {
   } else {
     last.theta = request.goal.theta;
   }
+  return remaining;
 }
 
 bool BandPlanner::warm_start(const Pose2D& start, const Pose2D& goal) {
@@ -257,12 +280,13 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   const double goal_angle = std::abs(normalize_angle(request.goal.theta - request.robot.pose.theta));
   if (goal_distance <= settings_.xy_goal_tolerance && goal_angle <= settings_.yaw_goal_tolerance) {
     band_.clear();
+    liveness_.reset();
     result.status = Status::ok();
     result.goal_reached = true;
     result.plan_time_ms = ms_since(t0);
     return result;
   }
-  local_path(request, local_);
+  const double remaining = local_path(request, local_);
   const Pose2D& local_goal = local_.back();
   if (planar_norm(local_goal.x - local_.front().x, local_goal.y - local_.front().y) < 1e-6 &&
       std::abs(normalize_angle(local_goal.theta - local_.front().theta)) < 1e-6) {
@@ -307,6 +331,10 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     if (Status s = check_feasible(*request.costmap); !s) return fail(std::move(result), std::move(s));
   }
   result.command = command_from_band();
+  if (request.world != nullptr) {
+    Status live = liveness_.observe(request.world->time, request.goal, remaining, result.command, human_in_the_way(request));
+    if (!live) return fail(std::move(result), std::move(live));
+  }
   result.band = band_;
   double t = 0.0;
   result.trajectory.reserve(band_.size());

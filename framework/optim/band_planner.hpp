@@ -6,7 +6,9 @@
 // `adaptive_weight` grows by `weight_adapt_factor` per outer iteration, as TEB's obstacle weight);
 // check the first poses on the costmap; command from the first poses, saturated to the limits.
 // Any failure (bad input, NaN, solver failure, infeasible band) gives a zero command, a status, and
-// drops the band so that the next cycle starts clean (mission_spec.md §1.3-§1.6).
+// drops the band so that the next cycle starts clean (mission_spec.md §1.3-§1.6). So does the
+// liveness guard (liveness.hpp) when the plan stalls or oscillates: status kStalled / kOscillating,
+// the band re-initialised from the global path next cycle, the runner re-plans the global path.
 #pragma once
 
 #include <chrono>
@@ -16,6 +18,7 @@
 
 #include "framework/optim/band.hpp"
 #include "framework/optim/band_problem.hpp"
+#include "framework/optim/liveness.hpp"
 #include "framework/plugin_host/plugin_ptr.hpp"
 #include "hanav/costmap.hpp"
 #include "hanav/params.hpp"
@@ -44,6 +47,7 @@ struct BandPlannerSettings {
   int feasibility_check_poses = 5;
   int control_look_ahead_poses = 1;
   double solve_budget_ms = 50.0;
+  LivenessSettings liveness;
   static BandPlannerSettings from(const Params& band_planner_params);
 };
 
@@ -85,7 +89,10 @@ class BandPlanner {
   Status configure(const BandPlannerSettings& settings, const RobotLimits& robot, std::vector<PlannerTerm> terms,
                    PluginPtr<Solver> solver, std::string solver_name);
   PlanResult plan(const PlanRequest& request);
-  void reset() { band_.clear(); }
+  void reset() {
+    band_.clear();
+    liveness_.reset();
+  }
   // For solver comparisons: a fresh band from the request's path, resized once, bound once, and
   // solved once with `options` (no outer iterations, no feasibility check, no command).
   PlanResult solve_fixed(const PlanRequest& request, const SolveOptions& options);
@@ -94,7 +101,10 @@ class BandPlanner {
  private:
   PlanResult fail(PlanResult result, Status status);
   Status build_problem(const PlanRequest& request, double multiplier);  // prepare terms, bind
-  void local_path(const PlanRequest& request, Path& out) const;
+  // Cuts the global path at the look-ahead distance into `out`; returns the length of the global
+  // path from the robot's nearest point to its end.
+  double local_path(const PlanRequest& request, Path& out) const;
+  bool human_in_the_way(const PlanRequest& request) const;  // a reason to wait (liveness guard)
   bool warm_start(const Pose2D& start, const Pose2D& goal);
   Twist2D command_from_band() const;
   Status check_feasible(const Costmap& costmap) const;
@@ -105,6 +115,7 @@ class BandPlanner {
   PluginPtr<Solver> solver_;
   std::string solver_name_;
   Band band_;
+  LivenessMonitor liveness_;
   BandProblem problem_;
   std::vector<BoundTerm> bound_;
   Path local_;

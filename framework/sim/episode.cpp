@@ -153,6 +153,8 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           log.reference_length = runner->global_path_length();
         }
         log.cycles.push_back({t, cycle.cycle_ms, cycle.solver_iterations, cycle.status.code(), cycle.mode});
+        if (cycle.status.code() == StatusCode::kStalled || cycle.status.code() == StatusCode::kOscillating)
+          log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         guarded("driver", [&] { return driver->send(command, t); });
       }
     }

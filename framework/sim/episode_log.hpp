@@ -53,6 +53,14 @@ struct ContactEvent {
   int object = 0;
 };
 
+// The planner's liveness guard fired (status stalled or oscillating; framework/optim/liveness.hpp):
+// the band was re-initialised and the global path re-planned.
+struct PlannerEvent {
+  double t = 0.0;
+  StatusCode code = StatusCode::kStalled;
+  std::string message;  // one line
+};
+
 struct HumanOutcome {
   int id = 0;
   bool has_goal = false;
@@ -91,6 +99,7 @@ struct EpisodeLog {
   std::vector<HumanSample> humans;
   std::vector<CycleSample> cycles;
   std::vector<ContactEvent> contacts;
+  std::vector<PlannerEvent> planner_events;
   std::vector<HumanOutcome> human_outcomes;
 };
 

@@ -522,3 +522,51 @@ TEST_F(BandPlannerTest, TooManyResidualsAfterPrepareIsAFailureNotACrash) {
 }
 
 }  // namespace
+
+// The liveness guard (issue #15): a robot whose base never moves makes no progress along the path;
+// with nobody in the way the planner reports `stalled` after stall_timeout_s (10 s), with a zero
+// command and a dropped band, and the next cycle plans again from the global path.
+TEST_F(BandPlannerTest, LivenessGuardReportsAStallAndStartsOver) {
+  const hanav::Path path = straight_path(3.0);
+  hanav::WorldSnapshot world;
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  request.world = &world;
+  int first_stall = -1;
+  for (int cycle = 0; cycle < 150 && first_stall < 0; ++cycle) {
+    world.time = 0.1 * cycle;
+    const opt::PlanResult r = planner_.plan(request);
+    if (r.status.code() == hanav::StatusCode::kStalled) {
+      first_stall = cycle;
+      EXPECT_NE(r.status.message().find("stalled"), std::string::npos) << r.status.message();
+      EXPECT_EQ(r.command.vx, 0.0);
+      EXPECT_EQ(r.command.omega, 0.0);
+      EXPECT_TRUE(r.band.empty());
+    } else {
+      ASSERT_TRUE(r.status) << "cycle " << cycle << ": " << r.status.message();
+      EXPECT_GT(r.command.vx, 0.1);  // it keeps asking to move: only the base does not
+    }
+  }
+  EXPECT_EQ(first_stall, 100);  // 10.0 s after the first cycle
+  world.time += 0.1;
+  const opt::PlanResult next = planner_.plan(request);
+  EXPECT_TRUE(next.status) << next.status.message();
+  EXPECT_GT(next.command.vx, 0.1);
+}
+
+// A human beside the band is a reason to wait: no stall however long the robot stands.
+TEST_F(BandPlannerTest, LivenessGuardWaitsWhileAHumanIsInTheWay) {
+  const hanav::Path path = straight_path(3.0);
+  hanav::WorldSnapshot world;
+  world.humans.push_back({1, {1.5, 1.0, 0.0}, {}, 0.3, hanav::HumanState::kUnknown, 0.0});
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  request.world = &world;
+  for (int cycle = 0; cycle < 300; ++cycle) {
+    world.time = 0.1 * cycle;
+    const opt::PlanResult r = planner_.plan(request);
+    ASSERT_TRUE(r.status) << "cycle " << cycle << ": " << r.status.message();
+  }
+}

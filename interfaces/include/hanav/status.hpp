@@ -20,6 +20,8 @@ enum class StatusCode {
   kDeadlineExceeded,  // ran out of its time budget
   kNotImplemented,    // honest "not built yet"
   kInternal,          // broken assumption or an exception caught at the plugin boundary
+  kStalled,           // the planner makes no progress and has no reason to wait (liveness guard)
+  kOscillating,       // the planner's commands alternate in sign without getting anywhere
 };
 
 constexpr const char* to_string(StatusCode code) {
@@ -33,6 +35,8 @@ constexpr const char* to_string(StatusCode code) {
     case StatusCode::kDeadlineExceeded: return "deadline_exceeded";
     case StatusCode::kNotImplemented: return "not_implemented";
     case StatusCode::kInternal: return "internal";
+    case StatusCode::kStalled: return "stalled";
+    case StatusCode::kOscillating: return "oscillating";
   }
   return "unknown";
 }
