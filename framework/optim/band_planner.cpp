@@ -304,7 +304,19 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     SolveOptions options;
     options.max_iterations = settings_.inner_iterations;
     options.deadline = deadline;
-    const SolveResult solved = solver_->solve(problem_, options);
+    SolveResult solved;
+    if (Status thrown = guarded(solver_name_, [&] {
+          solved = solver_->solve(problem_, options);
+          return Status::ok();
+        });
+        !thrown) {
+      return fail(std::move(result), std::move(thrown));
+    }
+    // A solver that reports success with NaN costs is as broken as one that says so.
+    if (!std::isfinite(solved.final_cost) && solved.status != SolveStatus::kNumericalFailure &&
+        solved.status != SolveStatus::kInvalidProblem) {
+      solved.status = SolveStatus::kNumericalFailure;
+    }
     result.last_solve = solved;
     result.solver_iterations += solved.iterations;
     if (solved.status == SolveStatus::kNumericalFailure || solved.status == SolveStatus::kInvalidProblem) {

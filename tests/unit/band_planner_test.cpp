@@ -570,3 +570,44 @@ TEST_F(BandPlannerTest, LivenessGuardWaitsWhileAHumanIsInTheWay) {
     ASSERT_TRUE(r.status) << "cycle " << cycle << ": " << r.status.message();
   }
 }
+
+// A solver that throws, or that reports success with a NaN cost, mid-episode: a failure status and a
+// zero command, never a crash (issue #15, bad input).
+class MisbehavingSolver final : public hanav::Solver {
+ public:
+  explicit MisbehavingSolver(bool throws) : throws_(throws) {}
+  hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
+  hanav::SolverCapabilities capabilities() const override { return {}; }
+  hanav::SolveResult solve(hanav::ProblemView&, const hanav::SolveOptions&) override {
+    if (throws_) throw std::runtime_error("solver exploded");
+    hanav::SolveResult r;
+    r.status = hanav::SolveStatus::kConverged;
+    r.iterations = 1;
+    r.final_cost = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+
+ private:
+  bool throws_;
+};
+
+TEST_F(BandPlannerTest, ASolverThatThrowsOrReturnsNaNGivesAZeroCommandAndAStatus) {
+  for (const bool throws : {true, false}) {
+    opt::BandPlanner planner;
+    std::vector<opt::PlannerTerm> terms;
+    terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
+    ASSERT_TRUE(planner.configure({}, hanav::RobotLimits{}, std::move(terms),
+                                  hf::PluginPtr<hanav::Solver>(new MisbehavingSolver(throws)), "bad"));
+    const hanav::Path path = straight_path(3.0);
+    opt::PlanRequest request;
+    request.goal = path.back();
+    request.global_path = &path;
+    const opt::PlanResult r = planner.plan(request);
+    EXPECT_FALSE(r.status);
+    EXPECT_NE(r.status.message().find(throws ? "solver exploded" : "numerical_failure"), std::string::npos)
+        << r.status.message();
+    EXPECT_EQ(r.command.vx, 0.0);
+    EXPECT_EQ(r.command.omega, 0.0);
+    EXPECT_TRUE(r.band.empty());
+  }
+}
