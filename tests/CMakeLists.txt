@@ -52,3 +52,12 @@ target_link_libraries(cli_run_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_run_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm
                  hanav_velocity hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle
                  hanav_dynamic_obstacle)
+
+# Scenario tests (label `scenario`): whole simulated episodes through the command line; tools/test
+# runs them, the sanitizer pass of .ci/run (label unit) does not.
+hanav_unit_test(solver_scenarios_test scenarios/solver_scenarios_test.cpp)
+target_link_libraries(solver_scenarios_test PRIVATE nlohmann_json::nlohmann_json)
+set_tests_properties(solver_scenarios_test PROPERTIES LABELS scenario)
+add_dependencies(solver_scenarios_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation
+                 hanav_lm hanav_ceres hanav_ipopt hanav_velocity hanav_acceleration hanav_kinematics_diff_drive
+                 hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)

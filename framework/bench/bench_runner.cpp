@@ -63,7 +63,7 @@ Status make_bench_planner(const PluginRegistry& registry, const std::string& sol
   if (Status s = default_params(entry->descriptor.schema, params); !s) return s;
   if (Status s = guarded(solver_name, [&] { return solver->configure(params, *hosts.back()); }); !s) return s;
   optim::BandPlannerSettings settings;
-  settings.warm_start = false;  // every repetition solves the same problem from scratch
+  settings.warm_start = options.warm_start;  // bench: every repetition solves the same problem from scratch
   settings.max_global_plan_lookahead_dist = 1e6;
   settings.inner_iterations = options.inner_iterations;
   settings.outer_iterations = options.outer_iterations;

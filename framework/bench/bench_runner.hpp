@@ -35,6 +35,7 @@ struct BenchOptions {
   // convergence by every solver, so times compare at equal final cost.
   std::string mode = "cycle";
   int converged_max_iterations = 200;
+  bool warm_start = false;  // closed-loop use (the solver conformance suite): the band is kept across cycles
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,

@@ -37,3 +37,12 @@ if(_hanav_solver_targets)
 endif()
 add_test(NAME solver_conformance_test COMMAND solver_conformance_test)
 set_tests_properties(solver_conformance_test PROPERTIES LABELS unit)
+
+# The closed-loop half of the suite (solver_closed_loop_test.cpp): every solver drives a simulated
+# robot cycle after cycle with a warm band. Needs the teb_baseline term plugins too.
+add_executable(solver_closed_loop_test ${_hanav_solvers_dir}/solver_closed_loop_test.cpp)
+target_link_libraries(solver_closed_loop_test PRIVATE hanav_framework GTest::gtest_main)
+target_compile_definitions(solver_closed_loop_test PRIVATE HANAV_BUILD_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}")
+add_dependencies(solver_closed_loop_test ${_hanav_solver_targets} ${term_plugins})
+add_test(NAME solver_closed_loop_test COMMAND solver_closed_loop_test)
+set_tests_properties(solver_closed_loop_test PROPERTIES LABELS unit)
