@@ -1,6 +1,7 @@
 #include "framework/optim/band_problem.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,9 @@ namespace hanav::framework::optim {
 
 namespace {
 constexpr int kMaxResiduals = 16;
+// Structure versions are unique in the process, not per problem: a solver that caches structures
+// by version never mistakes a new problem (perhaps at the address of a destroyed one) for the last.
+std::atomic<std::uint64_t> next_structure_version{1};
 constexpr int kMaxColumns = 4 * 8;
 }  // namespace
 
@@ -124,7 +128,7 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   jacobian_residuals_id_ = 0;
   scratch_plus_.assign(kMaxResiduals, 0.0);
   scratch_minus_.assign(kMaxResiduals, 0.0);
-  ++version_;
+  version_ = next_structure_version.fetch_add(1, std::memory_order_relaxed);
 }
 
 void BandProblem::add_windows(int term_index, const TermSignature& sig, bool constraint) {
