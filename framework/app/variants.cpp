@@ -62,6 +62,7 @@ bool parse_variants(const std::vector<std::string>& arguments, std::vector<Varia
         ok = false;
         continue;
       }
+      o.origin = "--variant " + v.name;
       v.overrides.push_back(std::move(o));
       v.texts.push_back(part);
     }

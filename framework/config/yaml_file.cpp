@@ -67,7 +67,7 @@ bool parse_index(const std::string& s, std::size_t& index) {
 
 void apply_overrides(YamlFile& file, const std::vector<Override>& overrides, Diagnostics& diagnostics) {
   for (const Override& o : overrides) {
-    const SourceLocation where{"--set " + o.key + "=" + o.value, 0, 0};
+    const SourceLocation where{o.origin + " " + o.key + "=" + o.value, 0, 0};
     YAML::Node value;
     try {
       value = YAML::Load(o.value);
@@ -75,7 +75,7 @@ void apply_overrides(YamlFile& file, const std::vector<Override>& overrides, Dia
       diagnostics.add(where, o.key, fmt::format("the value is not valid YAML: {}", e.msg));
       continue;
     }
-    file.overridden.emplace_back(o.key, "--set " + o.key + "=" + o.value);
+    file.overridden.emplace_back(o.key, o.origin + " " + o.key + "=" + o.value);
     const std::vector<std::string> parts = split_key(o.key);
     YAML::Node current;
     current.reset(file.root);

@@ -30,6 +30,7 @@ SourceLocation location_of(const YamlFile& file, const YAML::Node& node);
 struct Override {
   std::string key;    // dotted path
   std::string value;  // parsed as a YAML scalar / flow value
+  std::string origin = "--set";  // what messages name: "--set", "--variant NAME"
 };
 // Parses "a.b=c"; false (and a diagnostic) when there is no '=' or the key is empty.
 bool parse_override(const std::string& text, Override& out, Diagnostics& diagnostics);

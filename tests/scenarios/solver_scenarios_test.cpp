@@ -72,7 +72,8 @@ TEST(EvalVariants, BadVariantsAreRefusedBeforeAnythingRuns) {
     std::string variants;
     std::string message;
   };
-  for (const Case& c : {Case{"--variant a:" + kSolverKey + "=no_such_solver", "no solver plugin named 'no_such_solver'"},
+  for (const Case& c : {Case{"--variant a:" + kSolverKey + "=no_such_solver", "--variant a " + kSolverKey + "=no_such_solver"},
+                        Case{"--variant a:" + kSolverKey + "=no_such_solver", "no solver plugin named 'no_such_solver'"},
                         Case{"--variant a:nodes.local_planner.params.no_such_key=1", "unknown parameter 'no_such_key'"},
                         Case{"--variant a:" + kSolverKey + "=lm --variant a:" + kSolverKey + "=ceres", "two variants are named 'a'"},
                         Case{"--variant a/b:" + kSolverKey + "=lm", "variant name 'a/b'"},
