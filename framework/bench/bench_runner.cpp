@@ -61,6 +61,7 @@ Status make_bench_planner(const PluginRegistry& registry, const std::string& sol
   hosts.push_back(std::make_unique<PluginHostImpl>(fmt::format("bench.{}", solver_name), robot));
   Params params;
   if (Status s = default_params(entry->descriptor.schema, params); !s) return s;
+  for (const auto& [name, value] : options.solver_params.values()) params.set(name, value);
   if (Status s = guarded(solver_name, [&] { return solver->configure(params, *hosts.back()); }); !s) return s;
   optim::BandPlannerSettings settings;
   settings.warm_start = options.warm_start;  // bench: every repetition solves the same problem from scratch

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+
+#include "hanav/params.hpp"
 #include <vector>
 
 #include "framework/bench/bench_problems.hpp"
@@ -36,6 +38,7 @@ struct BenchOptions {
   std::string mode = "cycle";
   int converged_max_iterations = 200;
   bool warm_start = false;  // closed-loop use (the solver conformance suite): the band is kept across cycles
+  Params solver_params;     // set over the solver's defaults (names and types of its schema)
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,

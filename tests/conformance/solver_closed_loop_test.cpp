@@ -64,10 +64,11 @@ double remaining(const hanav::Path& path, const hanav::Pose2D& p) {
   return length;
 }
 
-LoopOutcome drive(const std::string& solver, const std::string& problem_name) {
+LoopOutcome drive(const std::string& solver, const std::string& problem_name, const hanav::Params& solver_params = {}) {
   LoopOutcome out;
   hb::BenchOptions options;
   options.warm_start = true;
+  options.solver_params = solver_params;
   hanav::framework::optim::BandPlanner planner;
   std::vector<std::unique_ptr<hanav::PluginHost>> hosts;
   const hanav::Status made = hb::make_bench_planner(loaded().registry, solver, options, planner, hosts);
@@ -134,6 +135,21 @@ TEST_P(SolverClosedLoop, EveryBackendDrivesTheRobotToTheGoalAtLmsCost) {
     std::printf("%-6s %-24s cycles %3d (lm %3d)  mean cost %.4g (lm %.4g)  longest stall %.1f s\n", GetParam().c_str(),
                 problem.c_str(), it.cycles, lm.cycles, it.mean_cost, lm.mean_cost, it.longest_stall_s);
   }
+}
+
+// The test can fail: ceres set up as it was before issue #15 (Ceres' Marquardt damping, every solve
+// from radius 1e4, a rejected step ending the solve) does not get the robot to the goal.
+TEST(SolverClosedLoopControl, CeresAsBeforeIssue15StallsAndIsCaught) {
+  if (std::find(loaded().solvers.begin(), loaded().solvers.end(), "ceres") == loaded().solvers.end()) GTEST_SKIP();
+  hanav::Params old;
+  old.set("damping", std::string("marquardt"));
+  old.set("warm_trust_region", false);
+  old.set("max_retries", std::int64_t{1});
+  const LoopOutcome it = drive("ceres", "corridor_pillars/50/0", old);
+  std::printf("ceres as before issue 15: reached the goal %s after %d cycles, longest stall %.1f s\n",
+              it.reached_goal ? "yes" : "no", it.cycles, it.longest_stall_s);
+  EXPECT_TRUE(!it.reached_goal || it.longest_stall_s >= 3.0)
+      << "cycles " << it.cycles << ", longest stall " << it.longest_stall_s << " s";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolverPlugins, SolverClosedLoop, ::testing::ValuesIn(loaded().solvers),
