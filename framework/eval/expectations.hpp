@@ -1,4 +1,4 @@
-// A scenario's `expect:` block (../shared/spec/scenario.md) checked against one run.
+// A scenario's `expect:` block (docs/spec/scenario.md) checked against one run.
 //
 // What it is for: `hanav run` exits 0 only when every result holds; reports list each result with
 // a one-line detail such as "min_human_distance 0.52 >= 0.4". Only the keys the scenario sets

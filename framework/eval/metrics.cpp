@@ -1,4 +1,4 @@
-// Episode metrics from a run log; definitions in metrics.hpp and ../shared/spec/metrics.md.
+// Episode metrics from a run log; definitions in metrics.hpp and docs/spec/metrics.md.
 #include "framework/eval/metrics.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-// Episode metrics (../shared/spec/metrics.md) computed from one run log.
+// Episode metrics (docs/spec/metrics.md) computed from one run log.
 //
 // What it is for: `hanav run` prints them, `hanav eval` aggregates them over seeds and pipelines,
 // scenario expectations are checked against them. Everything is a pure function of the log, so

@@ -1,4 +1,4 @@
-// Scenario files (`hanav_scenario: 1`, ../shared/spec/scenario.md; keys documented in
+// Scenario files (`hanav_scenario: 1`, docs/spec/scenario.md; keys documented in
 // docs/scenarios.md): what to simulate, validated as strictly as pipelines.
 //
 // The loader resolves every path relative to the scenario file, the robot profile through the

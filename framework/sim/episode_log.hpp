@@ -1,5 +1,5 @@
 // What one simulated episode leaves behind: the run log every metric is computed from
-// (../shared/spec/metrics.md), written by the simulator, read by framework/eval.
+// (docs/spec/metrics.md), written by the simulator, read by framework/eval.
 //
 // Sampled every simulation step (`sim_dt`). Human samples are stored flat (one vector for the
 // whole run, each step pointing at its slice) so that a 10-minute crowd run stays small.
