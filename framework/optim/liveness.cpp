@@ -24,7 +24,8 @@ void LivenessMonitor::reset() {
 }
 
 Status LivenessMonitor::oscillation(double time) const {
-  if (commands_.empty() || time - first_sample_time_ < 0.5 * settings_.oscillation_window_s) return Status::ok();
+  // Judged once half of the window is observed (the oldest kept command is that old).
+  if (commands_.empty() || time - commands_.front().t < 0.5 * settings_.oscillation_window_s) return Status::ok();
   double v = 0.0, omega = 0.0;
   int v_changes = 0, omega_changes = 0;
   int last_v = 0, last_omega = 0;
@@ -65,7 +66,6 @@ Status LivenessMonitor::observe(double time, const Pose2D& goal, double remainin
     goal_ = goal;
     best_remaining_ = remaining_m;
     last_progress_time_ = time;
-    first_sample_time_ = time;
     commands_.clear();
   }
   if (reason_to_wait || best_remaining_ - remaining_m >= settings_.progress_distance) {

@@ -39,7 +39,6 @@ class LivenessMonitor {
   // `remaining_m`: length of the global path from the robot's nearest point to its end.
   // Returns ok, or kStalled / kOscillating with a one-line reason (and starts over).
   Status observe(double time, const Pose2D& goal, double remaining_m, const Twist2D& command, bool reason_to_wait);
-  [[nodiscard]] const LivenessSettings& settings() const { return settings_; }
 
  private:
   struct Sample {
@@ -55,7 +54,6 @@ class LivenessMonitor {
   Pose2D goal_;
   double best_remaining_ = 0.0;
   double last_progress_time_ = 0.0;
-  double first_sample_time_ = 0.0;
   std::deque<Sample> commands_;
 };
 

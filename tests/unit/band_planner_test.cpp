@@ -133,6 +133,15 @@ hanav::Path straight_path(double length, double step = 0.1) {
   return p;
 }
 
+// One cycle of `planner` from the origin along `path` to its end, seeing `world` (may be null).
+opt::PlanResult plan_along(opt::BandPlanner& planner, const hanav::Path& path, const hanav::WorldSnapshot* world = nullptr) {
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  request.world = world;
+  return planner.plan(request);
+}
+
 opt::Band wiggly_band(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
@@ -491,11 +500,7 @@ TEST_F(BandPlannerTest, APlanThatBreaksAHardConstraintIsNeverHandedOut) {
   settings.solve_budget_ms = 10000.0;
   opt::BandPlanner planner;
   ASSERT_TRUE(planner.configure(settings, hanav::RobotLimits{}, std::move(terms), std::move(solver), "ipopt"));
-  const hanav::Path path = straight_path(3.0);
-  opt::PlanRequest request;
-  request.goal = path.back();
-  request.global_path = &path;
-  const opt::PlanResult r = planner.plan(request);
+  const opt::PlanResult r = plan_along(planner, straight_path(3.0));
   ASSERT_FALSE(r.status);
   EXPECT_NE(r.status.message().find("hard constraints"), std::string::npos) << r.status.message();
   EXPECT_EQ(r.command.vx, 0.0);
@@ -529,14 +534,10 @@ TEST_F(BandPlannerTest, TooManyResidualsAfterPrepareIsAFailureNotACrash) {
 TEST_F(BandPlannerTest, LivenessGuardReportsAStallAndStartsOver) {
   const hanav::Path path = straight_path(3.0);
   hanav::WorldSnapshot world;
-  opt::PlanRequest request;
-  request.goal = path.back();
-  request.global_path = &path;
-  request.world = &world;
   int first_stall = -1;
   for (int cycle = 0; cycle < 150 && first_stall < 0; ++cycle) {
     world.time = 0.1 * cycle;
-    const opt::PlanResult r = planner_.plan(request);
+    const opt::PlanResult r = plan_along(planner_, path, &world);
     if (r.status.code() == hanav::StatusCode::kStalled) {
       first_stall = cycle;
       EXPECT_NE(r.status.message().find("stalled"), std::string::npos) << r.status.message();
@@ -550,7 +551,7 @@ TEST_F(BandPlannerTest, LivenessGuardReportsAStallAndStartsOver) {
   }
   EXPECT_EQ(first_stall, 100);  // 10.0 s after the first cycle
   world.time += 0.1;
-  const opt::PlanResult next = planner_.plan(request);
+  const opt::PlanResult next = plan_along(planner_, path, &world);
   EXPECT_TRUE(next.status) << next.status.message();
   EXPECT_GT(next.command.vx, 0.1);
 }
@@ -560,13 +561,9 @@ TEST_F(BandPlannerTest, LivenessGuardWaitsWhileAHumanIsInTheWay) {
   const hanav::Path path = straight_path(3.0);
   hanav::WorldSnapshot world;
   world.humans.push_back({1, {1.5, 1.0, 0.0}, {}, 0.3, hanav::HumanState::kUnknown, 0.0});
-  opt::PlanRequest request;
-  request.goal = path.back();
-  request.global_path = &path;
-  request.world = &world;
   for (int cycle = 0; cycle < 300; ++cycle) {
     world.time = 0.1 * cycle;
-    const opt::PlanResult r = planner_.plan(request);
+    const opt::PlanResult r = plan_along(planner_, path, &world);
     ASSERT_TRUE(r.status) << "cycle " << cycle << ": " << r.status.message();
   }
 }
@@ -598,11 +595,7 @@ TEST_F(BandPlannerTest, ASolverThatThrowsOrReturnsNaNGivesAZeroCommandAndAStatus
     terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
     ASSERT_TRUE(planner.configure({}, hanav::RobotLimits{}, std::move(terms),
                                   hf::PluginPtr<hanav::Solver>(new MisbehavingSolver(throws)), "bad"));
-    const hanav::Path path = straight_path(3.0);
-    opt::PlanRequest request;
-    request.goal = path.back();
-    request.global_path = &path;
-    const opt::PlanResult r = planner.plan(request);
+    const opt::PlanResult r = plan_along(planner, straight_path(3.0));
     EXPECT_FALSE(r.status);
     EXPECT_NE(r.status.message().find(throws ? "solver exploded" : "numerical_failure"), std::string::npos)
         << r.status.message();

@@ -161,13 +161,17 @@ bool ProblemNlp::eval_f(Index /*n*/, const Number* x, bool new_x, Number& obj_va
   return true;
 }
 
-bool ProblemNlp::eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) {
+bool ProblemNlp::eval_grad_f(Index /*n*/, const Number* x, bool new_x, Number* grad_f) {
   take(x, new_x);
   if (!ensure_residuals() || !ensure_jacobian()) return false;
-  std::fill(grad_f, grad_f + n, 0.0);
-  for (std::size_t k = 0; k < jac_values_.size(); ++k)
-    grad_f[jac_cols_[k]] += 2.0 * jac_values_[k] * residuals_[static_cast<std::size_t>(jac_rows_[k])];
+  gradient(grad_f);
   return true;
+}
+
+void ProblemNlp::gradient(Number* out) const {
+  std::fill(out, out + n_, 0.0);
+  for (std::size_t k = 0; k < jac_values_.size(); ++k)
+    out[jac_cols_[k]] += 2.0 * jac_values_[k] * residuals_[static_cast<std::size_t>(jac_rows_[k])];
 }
 
 bool ProblemNlp::eval_g(Index /*n*/, const Number* x, bool new_x, Index m, Number* g) {
@@ -213,9 +217,7 @@ bool ProblemNlp::eval_h(Index n, const Number* x, bool new_x, Number obj_factor,
     // Levenberg-Marquardt parameter follow the size of the residual.
     double max_diagonal = 0.0;
     for (const int e : diagonal_) max_diagonal = std::max(max_diagonal, out[static_cast<std::size_t>(e)]);
-    std::fill(gradient_.begin(), gradient_.end(), 0.0);
-    for (std::size_t k = 0; k < jac_values_.size(); ++k)
-      gradient_[static_cast<std::size_t>(jac_cols_[k])] += 2.0 * jac_values_[k] * residuals_[static_cast<std::size_t>(jac_rows_[k])];
+    gradient(gradient_.data());
     double gradient_norm = 0.0;
     for (const double g : gradient_) gradient_norm = std::max(gradient_norm, std::abs(g));
     const double mu = damping_ * max_diagonal * std::min(1.0, gradient_norm);

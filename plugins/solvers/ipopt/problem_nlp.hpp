@@ -79,6 +79,8 @@ class ProblemNlp final : public Ipopt::TNLP {
   void take(const Number* x, bool new_x);
   bool ensure_residuals();
   bool ensure_jacobian();
+  // grad f = 2 J^T r into `out` (n values), from the current residuals and Jacobian.
+  void gradient(Number* out) const;
 
   ProblemView* view_ = nullptr;
   std::uint64_t version_ = 0;
