@@ -33,25 +33,37 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   }
   x_.clear();
   groups_.clear();
-  band_var_.resize(1 + humans_.size());
-  band_group_.resize(1 + humans_.size());
-  band_time_.resize(1 + humans_.size());
-  for (int b = 0; b < static_cast<int>(band_var_.size()); ++b) {
+  const int bands = static_cast<int>(1 + humans_.size());
+  band_var_.resize(static_cast<std::size_t>(bands));
+  band_group_.resize(static_cast<std::size_t>(bands));
+  band_time_.resize(static_cast<std::size_t>(bands));
+  int longest = 0;
+  for (int b = 0; b < bands; ++b) {
     const Band& knots = band(b);
     const int n = static_cast<int>(knots.size());
-    auto& vars = band_var_[static_cast<std::size_t>(b)];
-    auto& grp = band_group_[static_cast<std::size_t>(b)];
+    longest = std::max(longest, n);
+    band_var_[static_cast<std::size_t>(b)].assign(static_cast<std::size_t>(4 * n), -1);
+    band_group_[static_cast<std::size_t>(b)].assign(static_cast<std::size_t>(n), -1);
     auto& time = band_time_[static_cast<std::size_t>(b)];
-    vars.assign(static_cast<std::size_t>(4 * n), -1);
-    grp.assign(static_cast<std::size_t>(n), -1);
     time.resize(static_cast<std::size_t>(n));
     double t = 0.0;
     for (int i = 0; i < n; ++i) {
       time[static_cast<std::size_t>(i)] = t;
       t += knots[static_cast<std::size_t>(i)].dt;
     }
-    for (int i = 0; i < n - 1; ++i) {
+  }
+  // Variables by time slice: knot i of the robot band, then knot i of every human band, then knot
+  // i + 1 ... A window over knots i..i+w-1 of two bands then spans about 4 (1 + humans) w columns,
+  // and the normal equations stay banded (issue #8).
+  for (int i = 0; i < longest; ++i) {
+    for (int b = 0; b < bands; ++b) {
+      const Band& knots = band(b);
+      const int n = static_cast<int>(knots.size());
+      if (i >= n) continue;
+      const bool last = i == n - 1;
+      if (last && (b == 0 || !humans_[static_cast<std::size_t>(b - 1)].free_goal)) continue;  // fixed goal pose
       const Knot& k = knots[static_cast<std::size_t>(i)];
+      int* vars = &band_var_[static_cast<std::size_t>(b)][static_cast<std::size_t>(4 * i)];
       VariableGroup g;
       g.offset = static_cast<int>(x_.size());
       if (i == 0) {  // fixed start pose: only dt_0 is free
@@ -59,15 +71,17 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
         x_.push_back(k.dt);
         g.size = 1;
       } else {
+        // A free human goal keeps its dt (0: nothing follows it) fixed.
+        const int components = last ? 3 : 4;
         const double values[4] = {k.x, k.y, k.theta, k.dt};
-        for (int c = 0; c < 4; ++c) {
-          vars[static_cast<std::size_t>(4 * i + c)] = static_cast<int>(x_.size());
+        for (int c = 0; c < components; ++c) {
+          vars[c] = static_cast<int>(x_.size());
           x_.push_back(values[c]);
         }
-        g.size = 4;
+        g.size = components;
         g.angle_index = 2;
       }
-      grp[static_cast<std::size_t>(i)] = static_cast<int>(groups_.size());
+      band_group_[static_cast<std::size_t>(b)][static_cast<std::size_t>(i)] = static_cast<int>(groups_.size());
       groups_.push_back(g);
     }
   }
@@ -97,25 +111,28 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   con_rows_.resize(static_cast<std::size_t>(constraint_entries));
   con_cols_.resize(static_cast<std::size_t>(constraint_entries));
   con_source_.resize(static_cast<std::size_t>(constraint_entries));
-  for (const Block& b : blocks_) {
+  for (Block& b : blocks_) {
     const std::size_t first = static_cast<std::size_t>(b.jac_offset);
     int* rows = (b.constraint ? con_rows_ : jac_rows_).data() + first;
     int* cols = (b.constraint ? con_cols_ : jac_cols_).data() + first;
     int* source = (b.constraint ? con_source_ : jac_source_).data() + first;
-    // Blocks whose knot variables are all free need no source: fill_jacobian has the term write them
-    // in place.
-    const bool all_free = b.free_variables == 4 * b.knots;
+    // Within a row, columns ascend (solvers that accumulate J^T J row by row rely on it): the free
+    // (knot, component) pairs of the window sorted by variable.
+    int order[4 * kMaxWindowKnots];
+    int count = 0;
+    for (int j = 0; j < 4 * b.knots; ++j)
+      if (b.var[j] >= 0) order[count++] = j;
+    std::sort(order, order + count, [&](int l, int r) { return b.var[l] < b.var[r]; });
+    // A block whose knot variables are all free and already in that order needs no source:
+    // fill_jacobian has the term write its rows in place.
+    b.in_place = count == 4 * b.knots && std::is_sorted(b.var, b.var + count);
     int e = 0;
     for (int r = 0; r < b.rows; ++r) {
-      for (int k = 0; k < b.knots; ++k) {
-        for (int c = 0; c < 4; ++c) {
-          const int v = b.var[4 * k + c];
-          if (v < 0) continue;
-          rows[e] = b.row + r;
-          cols[e] = v;
-          if (!all_free) source[e] = r * 4 * b.knots + 4 * k + c;  // where the entry sits in the term's Jacobian
-          ++e;
-        }
+      for (int j = 0; j < count; ++j) {
+        rows[e] = b.row + r;
+        cols[e] = b.var[order[j]];
+        if (!b.in_place) source[e] = r * 4 * b.knots + order[j];  // where the entry sits in the term's Jacobian
+        ++e;
       }
     }
   }
@@ -147,27 +164,32 @@ void BandProblem::add_windows(int term_index, const TermSignature& sig, bool con
     }
   };
   const int robot_n = static_cast<int>(robot_->size());
+  const auto size_of = [&](int h) { return static_cast<int>(humans_[static_cast<std::size_t>(h)].knots->size()); };
+  const int humans = static_cast<int>(humans_.size());
   switch (sig.bands) {
     case TermBands::kRobot:
-      starts(robot_n, [&](int s) { add_block(term_index, sig, constraint, 0, s, -1, 0); });
+      starts(robot_n, [&](int s) { add_block(term_index, sig, constraint, 0, -1, s); });
       break;
     case TermBands::kHuman:
-      for (int h = 0; h < static_cast<int>(humans_.size()); ++h) {
-        const int n = static_cast<int>(humans_[static_cast<std::size_t>(h)].knots->size());
-        starts(n, [&](int s) { add_block(term_index, sig, constraint, 1 + h, s, -1, 0); });
-      }
+      for (int h = 0; h < humans; ++h) starts(size_of(h), [&](int s) { add_block(term_index, sig, constraint, 1 + h, -1, s); });
       break;
     case TermBands::kRobotAndHuman:
-      for (int h = 0; h < static_cast<int>(humans_.size()); ++h) {
-        const int n = std::min(robot_n, static_cast<int>(humans_[static_cast<std::size_t>(h)].knots->size()));
-        starts(n, [&](int s) { add_block(term_index, sig, constraint, 0, s, h, s); });
+      for (int h = 0; h < humans; ++h) {
+        starts(std::min(robot_n, size_of(h)), [&](int s) { add_block(term_index, sig, constraint, 0, 1 + h, s); });
+      }
+      break;
+    case TermBands::kHumanPair:
+      for (int h1 = 0; h1 < humans; ++h1) {
+        for (int h2 = h1 + 1; h2 < humans; ++h2) {
+          starts(std::min(size_of(h1), size_of(h2)), [&](int s) { add_block(term_index, sig, constraint, 1 + h1, 1 + h2, s); });
+        }
       }
       break;
   }
 }
 
-void BandProblem::add_block(int term_index, const TermSignature& sig, bool constraint, int band_index, int start,
-                            int human_band, int human_start) {
+void BandProblem::add_block(int term_index, const TermSignature& sig, bool constraint, int first_band, int second_band,
+                            int start) {
   Block& b = blocks_.emplace_back();  // built in place; dropped again when it has nothing to do
   b.term = term_index;
   b.plugin = terms_[static_cast<std::size_t>(term_index)].term;
@@ -179,16 +201,10 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
     blocks_.pop_back();
     return;
   }
-  b.first_index = start;
-  const Band& knots = band(band_index);
-  b.band_size = static_cast<int>(knots.size());
-  b.time_at_first = band_time_[static_cast<std::size_t>(band_index)][static_cast<std::size_t>(start)];
-  for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {band_index, start + i};
-  b.robot_knots = band_index == 0 ? sig.window : 0;
-  if (band_index > 0) b.human = band_index - 1;
-  if (human_band >= 0) {
-    b.human = human_band;
-    for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {1 + human_band, human_start + i};
+  // Knots band by band: the robot's first, then the human bands' (term.hpp's Jacobian layout).
+  for (const int band_index : {first_band, second_band}) {
+    if (band_index < 0) continue;
+    for (int i = 0; i < sig.window; ++i) b.knot[b.knots++] = {band_index, start + i};
   }
   for (int k = 0; k < b.knots; ++k) {
     const int g = group_of(b.knot[k]);
@@ -207,15 +223,32 @@ void BandProblem::add_block(int term_index, const TermSignature& sig, bool const
     blocks_.pop_back();
     return;
   }
-  // Robot knots first, then human knots (robot-only, human-only or robot-and-human windows).
-  b.input.robot = std::span<const Knot>(window_, static_cast<std::size_t>(b.robot_knots));
-  b.input.human = std::span<const Knot>(window_ + b.robot_knots, static_cast<std::size_t>(b.knots - b.robot_knots));
-  b.input.first_index = b.first_index;
-  b.input.band_size = b.band_size;
-  b.input.time_at_first = b.time_at_first;
-  if (b.human >= 0) {
-    b.input.human_id = humans_[static_cast<std::size_t>(b.human)].human_id;
-    b.input.human_radius = humans_[static_cast<std::size_t>(b.human)].radius;
+  // What the term sees: spans into window_ (filled by gather), and where the window sits.
+  const int w = sig.window;
+  const int robot_knots = first_band == 0 ? w : 0;
+  const int human_bands = (first_band > 0 ? 1 : 0) + (second_band > 0 ? 1 : 0);
+  TermInput& in = b.input;
+  in.robot = std::span<const Knot>(window_, static_cast<std::size_t>(robot_knots));
+  in.human = std::span<const Knot>(window_ + robot_knots, static_cast<std::size_t>(human_bands >= 1 ? w : 0));
+  in.human2 = std::span<const Knot>(window_ + robot_knots + w, static_cast<std::size_t>(human_bands == 2 ? w : 0));
+  in.first_index = start;
+  in.band_size = static_cast<int>(band(first_band).size());
+  in.time_at_first = band_time_[static_cast<std::size_t>(first_band)][static_cast<std::size_t>(start)];
+  const auto describe_human = [&](int band_index, int& index, int& id, double& radius, int& size, double& time) {
+    const HumanBand& h = humans_[static_cast<std::size_t>(band_index - 1)];
+    index = band_index - 1;
+    id = h.human_id;
+    radius = h.radius;
+    size = static_cast<int>(h.knots->size());
+    time = band_time_[static_cast<std::size_t>(band_index)][static_cast<std::size_t>(start)];
+  };
+  const int human_band = first_band > 0 ? first_band : second_band;
+  if (human_band > 0) {
+    describe_human(human_band, in.human_index, in.human_id, in.human_radius, in.human_band_size, in.human_time_at_first);
+  }
+  if (first_band > 0 && second_band > 0) {
+    describe_human(second_band, in.human2_index, in.human2_id, in.human2_radius, in.human2_band_size,
+                   in.human2_time_at_first);
   }
 }
 
@@ -235,18 +268,20 @@ void BandProblem::gather(const Block& b, const double* x) {
 }
 
 void BandProblem::gather(const Block& b, std::span<const double* const> group_values) {
+  // A group holds its knot's free components in order (dt only at the start, x y theta at a free goal).
   int group_position = 0;
   for (int k = 0; k < b.knots; ++k) {
     const Knot& stored = *b.stored[k];
-    double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
     const int* vars = b.var + 4 * k;
-    if (vars[3] < 0) {  // every knot with variables has a free dt
+    if (vars[0] < 0 && vars[1] < 0 && vars[2] < 0 && vars[3] < 0) {
       window_[k] = stored;
       continue;
     }
+    double v[4] = {stored.x, stored.y, stored.theta, stored.dt};
     const double* g = group_values[static_cast<std::size_t>(group_position++)];
+    int position = 0;
     for (int c = 0; c < 4; ++c)
-      if (vars[c] >= 0) v[c] = g[b.knot[k].index == 0 ? 0 : c];
+      if (vars[c] >= 0) v[c] = g[position++];
     window_[k] = {v[0], v[1], v[2], v[3]};
   }
 }
@@ -295,11 +330,15 @@ bool BandProblem::numeric_jacobian(const Block& b, std::span<double> r, double* 
   if (!b.plugin->evaluate(in, r, nullptr)) return false;
   Knot robot_scratch[kMaxWindowKnots];
   Knot human_scratch[kMaxWindowKnots];
+  Knot human2_scratch[kMaxWindowKnots];
   std::copy(in.robot.begin(), in.robot.end(), robot_scratch);
   std::copy(in.human.begin(), in.human.end(), human_scratch);
-  return sdk::numeric_jacobian(
-      *b.plugin, in, std::span<Knot>(robot_scratch, in.robot.size()), std::span<Knot>(human_scratch, in.human.size()),
-      std::span<double>(scratch_plus_.data(), r.size()), std::span<double>(scratch_minus_.data(), r.size()), full);
+  std::copy(in.human2.begin(), in.human2.end(), human2_scratch);
+  return sdk::numeric_jacobian(*b.plugin, in, std::span<Knot>(robot_scratch, in.robot.size()),
+                               std::span<Knot>(human_scratch, in.human.size()),
+                               std::span<Knot>(human2_scratch, in.human2.size()),
+                               std::span<double>(scratch_plus_.data(), r.size()),
+                               std::span<double>(scratch_minus_.data(), r.size()), full);
 }
 
 void BandProblem::set_values(std::span<const double> values) {
@@ -374,8 +413,8 @@ bool BandProblem::fill_jacobian(int first, int last, std::span<double> values) {
     const Block& b = blocks_[static_cast<std::size_t>(i)];
     // Residual blocks keep their residuals for residuals(); constraint blocks drop them.
     double* r = b.constraint ? scratch_res_.data() : jacobian_residuals_.data() + b.row;
-    if (b.free_variables == 4 * b.knots) {
-      // Every knot variable free: the term's row-major block is the triplet order itself.
+    if (b.in_place) {
+      // Every knot variable free and in column order: the term's row-major block is the triplet order.
       if (!evaluate(b, x_.data(), {}, r, values.data() + b.jac_offset)) return false;
       continue;
     }

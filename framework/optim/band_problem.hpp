@@ -3,9 +3,12 @@
 // multiplied by sqrt(weight) so the cost is weight * r^2, as TEB's information matrices do;
 // mission_spec.md §1.2), and exposes the narrow ProblemView to solvers.
 //
-// Variables, band by band and knot by knot: knot 0 contributes dt_0; interior knots x, y, theta,
-// dt; the last knot nothing. One VariableGroup per knot with variables. Terms with role
-// `constraint` become inequality constraints r(x) <= 0 instead of residuals.
+// Variables by time slice: knot i of the robot band, then knot i of each human band, then slice
+// i + 1, so that windows over the robot and a human band stay a few columns wide (banded normal
+// equations). Per band, knot 0 contributes dt_0; interior knots x, y, theta, dt; the last knot
+// nothing (a human band with `free_goal`: x, y, theta). One VariableGroup per knot with variables.
+// Within a Jacobian row, columns ascend. Terms with role `constraint` become inequality
+// constraints r(x) <= 0 instead of residuals.
 //
 // Evaluation is the solvers' hot path (issue #3): each block is bound once per build with its term,
 // weight, knot sources and a ready TermInput; a solve only gathers the window's knots and calls the
@@ -38,6 +41,7 @@ struct HumanBand {
   Band* knots = nullptr;
   int human_id = 0;
   double radius = 0.3;
+  bool free_goal = false;  // the last knot's pose is a variable (the first is always fixed)
 };
 
 class BandProblem final : public ProblemView {
@@ -106,11 +110,7 @@ class BandProblem final : public ProblemView {
     int var[4 * kMaxWindowKnots];         // variable index of (knot, component), -1 when fixed
     int term = 0;
     KnotRef knot[kMaxWindowKnots];
-    int robot_knots = 0;
-    int first_index = 0;
-    int band_size = 0;
-    double time_at_first = 0.0;
-    int human = -1;
+    bool in_place = false;  // all knot variables free and in column order: the term writes the triplets
     int groups[kMaxWindowKnots];  // group ids of the knots with variables, in knot order
     int group_count = 0;
   };
@@ -118,8 +118,9 @@ class BandProblem final : public ProblemView {
   Band& band(int b) { return b == 0 ? *robot_ : *humans_[static_cast<std::size_t>(b - 1)].knots; }
   [[nodiscard]] int group_of(const KnotRef& k) const;
   void add_windows(int term_index, const TermSignature& sig, bool constraint);
-  void add_block(int term_index, const TermSignature& sig, bool constraint, int band_index, int start,
-                 int human_band, int human_start);
+  // A window of `sig.window` knots from `start` in `first_band` and, when >= 0, in `second_band`
+  // (band indices: 0 robot, 1 + h human h).
+  void add_block(int term_index, const TermSignature& sig, bool constraint, int first_band, int second_band, int start);
   // Jacobian entries of blocks [first_block, last_block) in the triplet order of the structure.
   bool fill_jacobian(int first_block, int last_block, std::span<double> values);
   // Evaluates block `b` with knots taken from `x` (flat) or `group_values` (see evaluate_gathered).

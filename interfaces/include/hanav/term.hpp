@@ -9,7 +9,13 @@
 //
 // A knot is (x, y, theta, dt): dt is the time step from this knot to the next (the last knot's dt
 // is 0 and fixed). The Jacobian block is row-major: `signature().residuals` rows, and one column per
-// knot variable of the window, robot knots first then human knots, each (x, y, theta, dt).
+// knot variable of the window, robot knots first, then human knots, then the second human's knots
+// (kHumanPair), each (x, y, theta, dt).
+//
+// Human bands (HATEB, mission_spec.md §2.1): human knot i is paired with robot knot i (index-based
+// time alignment); a kRobotAndHuman or kHumanPair window reads the same indices in both bands, up to
+// the shorter band. `TermCycle::banded_humans` describes every human band of the cycle, and
+// `TermInput::human_index` says which one a window reads.
 //
 //   class TimeOptimal final : public Term {
 //     TermSignature signature() const override { return {.window = 2, .residuals = 1}; }
@@ -49,6 +55,7 @@ enum class TermBands : std::uint8_t {
   kRobot = 0,      // windows of the robot band
   kHuman,          // windows of each human band
   kRobotAndHuman,  // the robot band and one human band at the same indices
+  kHumanPair,      // two human bands at the same indices, every unordered pair once (ABI 1.1)
 };
 
 enum class TermPlacement : std::uint8_t {
@@ -73,6 +80,17 @@ struct TermSignature {
   int constraint_rows = 0;
 };
 
+// A human planned jointly with the robot this cycle: one human band (ABI 1.1).
+struct BandedHuman {
+  int id = 0;
+  double radius = 0.3;                    // m
+  std::span<const Knot> band;             // the human band as initialised this cycle
+  const TimedPath* prediction = nullptr;  // the prediction the band was initialised from (t from now)
+  Twist2D start_velocity;                 // map-frame velocity (vx, vy, omega) at the band's start
+  double nominal_speed = 0.0;             // m/s, moving average of the tracked speed (CoHAN floors it at 0.3)
+  HumanState state = HumanState::kUnknown;
+};
+
 // Per-cycle data a term may precompute from (valid during `prepare` only).
 struct TermCycle {
   const WorldSnapshot* world = nullptr;
@@ -84,6 +102,10 @@ struct TermCycle {
   Twist2D goal_velocity;                                 // desired velocity at the goal
   std::span<const Knot> robot_band;                      // the band as initialised this cycle
   double penalty_epsilon = 0.1;                          // the band planner's safety margin (TEB)
+  // ABI 1.1: the human bands of this cycle, in band order (TermInput::human_index indexes it), and
+  // the planning mode. `human_predictions` holds the predictions of humans without a band.
+  std::span<const BandedHuman> banded_humans;
+  PlanningMode mode = PlanningMode::kSingleBand;
 };
 
 struct TermInput {
@@ -94,6 +116,19 @@ struct TermInput {
   double time_at_first = 0.0;   // s, sum of dt before the window (fixed when the problem is built)
   int human_id = 0;             // for human windows
   double human_radius = 0.3;
+  // ABI 1.1. For windows that read a human band: which one (index in TermCycle::banded_humans), its
+  // size and the time of the window's first knot in it (robot windows: -1, 0, 0). For kHuman
+  // windows these equal band_size and time_at_first.
+  int human_index = -1;
+  int human_band_size = 0;
+  double human_time_at_first = 0.0;
+  // kHumanPair windows: the second human band (the first is `human`), otherwise empty / -1.
+  std::span<const Knot> human2;
+  int human2_index = -1;
+  int human2_id = 0;
+  double human2_radius = 0.3;
+  int human2_band_size = 0;
+  double human2_time_at_first = 0.0;
 };
 
 class Term : public Plugin {
@@ -105,7 +140,7 @@ class Term : public Plugin {
   // Cold, once per cycle before the problem is built. Default: nothing to precompute.
   virtual Status prepare(const TermCycle& /*cycle*/) { return Status::ok(); }
   // Hot. `residuals.size() == signature().residuals`. `jacobian` is null or points at
-  // residuals x (kKnotSize * window * bands) doubles, row-major; written only if analytic.
+  // residuals x (kKnotSize * window * bands read) doubles, row-major; written only if analytic.
   virtual bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const = 0;
   // Hot, optional: the term as hard constraints g(x) <= 0, signed (negative inside the limits, e.g.
   // v - v_max), so that constrained solvers see a smooth boundary; used for `role: constraint`.

@@ -19,23 +19,26 @@
 namespace hanav::sdk {
 
 // Number of Jacobian columns of a term: kKnotSize variables per knot of every band it reads.
-inline int jacobian_columns(const TermSignature& s) {
-  return kKnotSize * s.window * (s.bands == TermBands::kRobotAndHuman ? 2 : 1);
+inline int bands_read(TermBands bands) {
+  return bands == TermBands::kRobotAndHuman || bands == TermBands::kHumanPair ? 2 : 1;
 }
+inline int jacobian_columns(const TermSignature& s) { return kKnotSize * s.window * bands_read(s.bands); }
 
-// Central differences with step `h` over every knot variable. `scratch_robot` / `scratch_human`
-// must hold copies of the input's knots (they are perturbed and restored). Returns false on NaN.
+// Central differences with step `h` over every knot variable. `scratch_robot` / `scratch_human` /
+// `scratch_human2` must hold copies of the input's knots (they are perturbed and restored). Returns
+// false on NaN.
 inline bool numeric_jacobian(const Term& term, const TermInput& input, std::span<Knot> scratch_robot,
-                             std::span<Knot> scratch_human, std::span<double> plus, std::span<double> minus,
-                             double* jacobian, double h = 1e-6) {
+                             std::span<Knot> scratch_human, std::span<Knot> scratch_human2, std::span<double> plus,
+                             std::span<double> minus, double* jacobian, double h = 1e-6) {
   const TermSignature s = term.signature();
   const int columns = jacobian_columns(s);
   const int m = s.residuals;
   TermInput probe = input;
   probe.robot = scratch_robot;
   probe.human = scratch_human;
+  probe.human2 = scratch_human2;
   int column = 0;
-  for (std::span<Knot> band : {scratch_robot, scratch_human}) {
+  for (std::span<Knot> band : {scratch_robot, scratch_human, scratch_human2}) {
     for (Knot& knot : band) {
       double* vars[kKnotSize] = {&knot.x, &knot.y, &knot.theta, &knot.dt};
       for (double* v : vars) {
@@ -58,6 +61,13 @@ inline bool numeric_jacobian(const Term& term, const TermInput& input, std::span
   return column == columns;
 }
 
+// The ABI 1.0 form, for windows that read at most two bands (kept: plugins may call it).
+inline bool numeric_jacobian(const Term& term, const TermInput& input, std::span<Knot> scratch_robot,
+                             std::span<Knot> scratch_human, std::span<double> plus, std::span<double> minus,
+                             double* jacobian, double h = 1e-6) {
+  return numeric_jacobian(term, input, scratch_robot, scratch_human, {}, plus, minus, jacobian, h);
+}
+
 struct JacobianCheck {
   bool evaluated = false;      // both Jacobians could be computed
   double max_abs_error = 0.0;  // largest |analytic - numeric|
@@ -77,12 +87,13 @@ inline JacobianCheck check_jacobian(const Term& term, const TermInput& input, do
   const int columns = jacobian_columns(s);
   std::vector<Knot> robot(input.robot.begin(), input.robot.end());
   std::vector<Knot> human(input.human.begin(), input.human.end());
+  std::vector<Knot> human2(input.human2.begin(), input.human2.end());
   std::vector<double> residuals(static_cast<std::size_t>(s.residuals));
   std::vector<double> plus(residuals.size()), minus(residuals.size());
   std::vector<double> analytic(residuals.size() * columns, 0.0), numeric(analytic.size(), 0.0);
   JacobianCheck check;
   if (!term.evaluate(input, residuals, analytic.data())) return check;
-  if (!numeric_jacobian(term, input, robot, human, plus, minus, numeric.data(), h)) return check;
+  if (!numeric_jacobian(term, input, robot, human, human2, plus, minus, numeric.data(), h)) return check;
   check.evaluated = true;
   for (std::size_t i = 0; i < analytic.size(); ++i) {
     const double e = std::abs(analytic[i] - numeric[i]);
