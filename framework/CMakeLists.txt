@@ -12,6 +12,7 @@ add_library(hanav_framework STATIC
   costmap/layered_costmap.cpp
   optim/band.cpp
   optim/band_problem.cpp
+  optim/human_bands.cpp
   optim/band_planner.cpp
   optim/liveness.cpp
   bench/bench_problems.cpp

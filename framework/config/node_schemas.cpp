@@ -55,6 +55,15 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::real("oscillation_v_eps", 0.1).range(0.0, 1.0).doc("oscillating below this mean |v| / max_vel_x"),
       ParamSpec::real("oscillation_omega_eps", 0.1).range(0.0, 1.0).doc("and below this mean |omega| / max_vel_theta"),
       ParamSpec::integer("oscillation_sign_changes", 2).range(1, 1000).doc("with at least this many sign changes"),
+      // Human bands (framework/optim/human_bands.hpp; docs/band_planner.md). Until a mode policy
+      // chooses them, the node plans the `human_bands` nearest humans jointly with the robot.
+      ParamSpec::integer("human_bands", 0).range(0, 8).doc("humans planned jointly with the robot (0: the robot alone)"),
+      ParamSpec::real("human_band_radius", 10.0).unit("m").range(0.0, 1000.0).doc("only humans this close get a band"),
+      ParamSpec::boolean("human_band_front_only", true).doc("only humans in front of the robot get a band"),
+      ParamSpec::boolean("human_band_free_goal", false).doc("the last pose of a human band is optimised (else fixed)"),
+      ParamSpec::real("human_band_jump_distance", 1.0).unit("m").range(0.0, 1000.0)
+          .doc("a human this far from where its band expected it gets a new band from its prediction"),
+      ParamSpec::integer("human_nominal_samples", 5).range(1, 1000).doc("cycles averaged for a human's nominal speed"),
   };
   return schema;
 }

@@ -50,6 +50,12 @@ BandPlannerSettings BandPlannerSettings::from(const Params& p) {
   s.liveness.oscillation_v_eps = p.real("oscillation_v_eps");
   s.liveness.oscillation_omega_eps = p.real("oscillation_omega_eps");
   s.liveness.oscillation_sign_changes = static_cast<int>(p.integer("oscillation_sign_changes"));
+  s.humans.max_bands = static_cast<int>(p.integer("human_bands"));
+  s.humans.radius = p.real("human_band_radius");
+  s.humans.front_only = p.boolean("human_band_front_only");
+  s.humans.free_goal = p.boolean("human_band_free_goal");
+  s.humans.jump_distance = p.real("human_band_jump_distance");
+  s.humans.nominal_samples = static_cast<int>(p.integer("human_nominal_samples"));
   return s;
 }
 
@@ -62,6 +68,7 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   solver_name_ = std::move(solver_name);
   band_.clear();
   liveness_.configure(settings_.liveness, robot_);
+  human_bands_.configure(settings_.humans);
   if (!solver_) return Status::invalid("band planner: no solver");
   if (settings_.max_samples < settings_.min_samples) {
     return Status::invalid("band planner: max_samples must not be below min_samples");
@@ -86,12 +93,22 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   return Status::ok();
 }
 
+void BandPlanner::update_human_bands(const PlanRequest& request) {
+  if (request.world == nullptr) {
+    human_bands_.reset();
+    return;
+  }
+  human_bands_.update(*request.world, request.banded_humans, request.predictions, band_);
+}
+
 PlanResult BandPlanner::fail(PlanResult result, Status status) {
   band_.clear();  // the next cycle starts clean
+  human_bands_.reset();
   result.status = std::move(status);
   result.command = {};
   result.band.clear();
   result.trajectory.clear();
+  result.human_trajectories.clear();
   return result;
 }
 
@@ -225,6 +242,8 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   cycle.goal_velocity = request.goal_velocity;
   cycle.robot_band = band_;
   cycle.penalty_epsilon = settings_.penalty_epsilon;
+  cycle.banded_humans = human_bands_.banded();
+  cycle.mode = request.mode;
   bound_.clear();
   for (PlannerTerm& t : terms_) {
     Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
@@ -237,8 +256,7 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
     if (sig.residuals == 0 && !t.constraint) continue;  // nothing to do this cycle (e.g. no humans in view)
     bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
   }
-  std::span<HumanBand> no_humans;
-  problem_.build(band_, no_humans, bound_);
+  problem_.build(band_, human_bands_.problem_bands(), bound_);
   return Status::ok();
 }
 
@@ -248,6 +266,7 @@ PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptio
   local_path(request, local_);
   init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
   auto_resize(band_, {settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples});
+  update_human_bands(request);
   if (Status s = build_problem(request, 1.0); !s) return fail(std::move(result), std::move(s));
   const auto t0 = std::chrono::steady_clock::now();
   result.last_solve = solver_->solve(problem_, options);
@@ -256,6 +275,7 @@ PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptio
   problem_.commit();
   result.final_cost = problem_.cost();
   result.band = band_;
+  human_bands_.trajectories(result.human_trajectories);
   result.status = Status::ok();
   return result;
 }
@@ -295,11 +315,13 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   if (!warm_start(request.robot.pose, local_goal)) {
     init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
   }
+  update_human_bands(request);
   const ResizeOptions resize{settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples};
   const auto deadline = t0 + std::chrono::microseconds(static_cast<long>(settings_.solve_budget_ms * 1000.0));
   double multiplier = 1.0;
   for (int outer = 0; outer < settings_.outer_iterations; ++outer) {
     auto_resize(band_, resize);
+    human_bands_.resize(resize);
     if (Status s = build_problem(request, multiplier); !s) return fail(std::move(result), std::move(s));
     SolveOptions options;
     options.max_iterations = settings_.inner_iterations;
@@ -337,6 +359,15 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   for (const Knot& k : band_) {
     if (!std::isfinite(k.x) || !std::isfinite(k.y) || !std::isfinite(k.theta) || !std::isfinite(k.dt)) {
       return fail(std::move(result), Status(StatusCode::kNumericalFailure, "band planner: the optimised band contains NaN"));
+    }
+  }
+  human_bands_.trajectories(result.human_trajectories);
+  for (const HumanPrediction& h : result.human_trajectories) {
+    for (const TimedPose& p : h.path) {
+      if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta) || !std::isfinite(p.t)) {
+        return fail(std::move(result), Status(StatusCode::kNumericalFailure,
+                                              fmt::format("band planner: the band of human {} contains NaN", h.human_id)));
+      }
     }
   }
   if (request.costmap != nullptr) {

@@ -18,6 +18,7 @@
 
 #include "framework/optim/band.hpp"
 #include "framework/optim/band_problem.hpp"
+#include "framework/optim/human_bands.hpp"
 #include "framework/optim/liveness.hpp"
 #include "framework/plugin_host/plugin_ptr.hpp"
 #include "hanav/costmap.hpp"
@@ -48,6 +49,7 @@ struct BandPlannerSettings {
   int control_look_ahead_poses = 1;
   double solve_budget_ms = 50.0;
   LivenessSettings liveness;
+  HumanBandSettings humans;
   static BandPlannerSettings from(const Params& band_planner_params);
 };
 
@@ -66,7 +68,9 @@ struct PlanRequest {
   const Costmap* costmap = nullptr;              // local costmap; may be null (no obstacles, no check)
   const WorldSnapshot* world = nullptr;          // humans for dynamic-obstacle terms; may be null
   std::span<const Pose2D> via_points;
-  std::span<const HumanPrediction> predictions;
+  std::span<const HumanPrediction> predictions;    // by human id; human bands start from them
+  const std::vector<int>* banded_humans = nullptr;  // the mode policy's choice; null: the node's own rule
+  PlanningMode mode = PlanningMode::kSingleBand;
   Twist2D goal_velocity;
 };
 
@@ -76,6 +80,7 @@ struct PlanResult {
   bool goal_reached = false;
   Band band;                       // the optimised robot band (empty on failure)
   TimedPath trajectory;
+  std::vector<HumanPrediction> human_trajectories;  // the optimised human bands (t from now)
   SolveResult last_solve;
   int solver_iterations = 0;       // over all outer iterations
   double final_cost = 0.0;
@@ -92,6 +97,7 @@ class BandPlanner {
   void reset() {
     band_.clear();
     liveness_.reset();
+    human_bands_.reset();
   }
   // For solver comparisons: a fresh band from the request's path, resized once, bound once, and
   // solved once with `options` (no outer iterations, no feasibility check, no command).
@@ -101,6 +107,7 @@ class BandPlanner {
  private:
   PlanResult fail(PlanResult result, Status status);
   Status build_problem(const PlanRequest& request, double multiplier);  // prepare terms, bind
+  void update_human_bands(const PlanRequest& request);                  // after the robot band is set
   // Cuts the global path at the look-ahead distance into `out`; returns the length of the global
   // path from the robot's nearest point to its end.
   double local_path(const PlanRequest& request, Path& out) const;
@@ -116,6 +123,7 @@ class BandPlanner {
   std::string solver_name_;
   Band band_;
   LivenessMonitor liveness_;
+  HumanBands human_bands_;
   BandProblem problem_;
   std::vector<BoundTerm> bound_;
   Path local_;

@@ -92,10 +92,22 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
         p->drivers_[id] = std::move(driver);
         break;
       }
-      case NodeKind::kPredictors:
+      case NodeKind::kPredictors: {
+        auto set = std::make_unique<PredictorSet>();
+        set->horizon_s = node.params.real("horizon_s");
+        set->dt_s = node.params.real("dt_s");
+        set->default_id = node.params.string("default");
+        for (const auto& [instance, use] : node.predictors) {
+          PluginPtr<Predictor> predictor;
+          if (Status s = create_configured(registry, use, p->spec_.robot, p->hosts_, predictor); !s) return s;
+          set->predictors.emplace_back(instance, std::move(predictor));
+        }
+        p->predictor_sets_[id] = std::move(set);
+        break;
+      }
       case NodeKind::kModePolicy:
-        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the human-aware planning issues; "
-                                                   "this build can validate them but not run them", id, to_string(node.kind)));
+        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the CoHAN modes issue; this build can "
+                                                   "validate them but not run them", id, to_string(node.kind)));
       case NodeKind::kSource:
         return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the DDS work (a later issue); this "
                                                    "build can validate them but not run them", id, to_string(node.kind)));
@@ -123,6 +135,22 @@ GlobalPlanner* Pipeline::global_planner(const std::string& node_id) {
 Driver* Pipeline::driver(const std::string& node_id) {
   const auto it = drivers_.find(node_id);
   return it == drivers_.end() ? nullptr : it->second.get();
+}
+
+PredictorSet* Pipeline::predictors(const std::string& node_id) {
+  const auto it = predictor_sets_.find(node_id);
+  return it == predictor_sets_.end() ? nullptr : it->second.get();
+}
+
+Predictor* PredictorSet::find(const std::string& id) const {
+  for (const auto& [instance, predictor] : predictors)
+    if (instance == id) return predictor.get();
+  return nullptr;
+}
+
+Predictor* PredictorSet::fallback() const {
+  if (!default_id.empty()) return find(default_id);
+  return predictors.empty() ? nullptr : predictors.front().second.get();
 }
 
 std::string Pipeline::first_node(NodeKind kind) const {

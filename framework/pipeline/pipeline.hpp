@@ -1,7 +1,7 @@
 // A pipeline built from a validated PipelineSpec: plugin instances created and configured.
 //
-// This host builds costmap, global_planner, band_planner, driver and sink nodes. predictors and
-// mode_policy nodes arrive with the human-aware issues, source nodes with the DDS work; building a
+// This host builds costmap, predictors, global_planner, band_planner, driver and sink nodes.
+// mode_policy nodes arrive with the CoHAN modes issue, source nodes with the DDS work; building a
 // pipeline that contains one fails with kNotImplemented naming the node.
 #pragma once
 
@@ -17,9 +17,20 @@
 #include "framework/plugin_host/plugin_registry.hpp"
 #include "hanav/driver.hpp"
 #include "hanav/global_planner.hpp"
+#include "hanav/predictor.hpp"
 #include "hanav/sink.hpp"
 
 namespace hanav::framework {
+
+// A built `predictors` node: its predictor instances and the horizon they predict.
+struct PredictorSet {
+  double horizon_s = 5.0;
+  double dt_s = 0.1;
+  std::string default_id;  // the instance used when the mode policy names none (else the first)
+  std::vector<std::pair<std::string, PluginPtr<Predictor>>> predictors;
+  [[nodiscard]] Predictor* find(const std::string& id) const;
+  [[nodiscard]] Predictor* fallback() const;
+};
 
 class Pipeline {
  public:
@@ -31,6 +42,7 @@ class Pipeline {
   GlobalPlanner* global_planner(const std::string& node_id);
   optim::BandPlanner* band_planner(const std::string& node_id);
   Driver* driver(const std::string& node_id);
+  PredictorSet* predictors(const std::string& node_id);
   // The first node of a kind in topological order, or empty.
   [[nodiscard]] std::string first_node(NodeKind kind) const;
   // Every sink, in topological order.
@@ -45,6 +57,7 @@ class Pipeline {
   std::map<std::string, PluginPtr<Sink>> sinks_;
   std::map<std::string, PluginPtr<Driver>> drivers_;
   std::map<std::string, std::unique_ptr<optim::BandPlanner>> band_planners_;
+  std::map<std::string, std::unique_ptr<PredictorSet>> predictor_sets_;
 };
 
 }  // namespace hanav::framework

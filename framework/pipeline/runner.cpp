@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "framework/plugin_host/guard.hpp"
@@ -24,6 +25,10 @@ Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::
   r->global_planner_ = pipeline.global_planner(planner_id);
   r->global_costmap_ = pipeline.costmap(spec.node(planner_id)->inputs.at("costmap"));
   if (auto it = band.inputs.find("costmap"); it != band.inputs.end()) r->local_costmap_ = pipeline.costmap(it->second);
+  std::string predictors_id;
+  if (auto it = band.inputs.find("predictions"); it != band.inputs.end()) predictors_id = it->second;
+  if (predictors_id.empty()) predictors_id = pipeline.first_node(NodeKind::kPredictors);
+  if (!predictors_id.empty()) r->predictors_ = pipeline.predictors(predictors_id);
   for (const std::string& id : spec.order)
     if (LayeredCostmap* c = pipeline.costmap(id)) r->costmaps_.push_back(c);
   r->sinks_ = pipeline.sinks();
@@ -60,6 +65,25 @@ Status PipelineRunner::plan_global(const WorldSnapshot& world) {
   return Status::ok();
 }
 
+void PipelineRunner::predict(const WorldSnapshot& world) {
+  predictions_.clear();
+  Predictor* predictor = predictors_ != nullptr ? predictors_->fallback() : nullptr;
+  if (predictor == nullptr || world.humans.empty()) return;
+  predict_ids_.clear();
+  for (const HumanTrack& h : world.humans)
+    if (std::find(predict_ids_.begin(), predict_ids_.end(), h.id) == predict_ids_.end()) predict_ids_.push_back(h.id);
+  PredictionRequest request;
+  request.world = &world;
+  request.human_ids = predict_ids_;
+  request.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;
+  request.planner = global_planner_;
+  request.robot_plan = trajectory_.empty() ? nullptr : &trajectory_;
+  request.horizon_s = predictors_->horizon_s;
+  request.dt_s = predictors_->dt_s;
+  // A human the predictor cannot serve gets an empty path (and so no band); the others go on.
+  guarded("predictor", [&] { return predictor->predict(request, predictions_); });
+}
+
 CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
   const auto t0 = std::chrono::steady_clock::now();
   CycleResult result;
@@ -76,6 +100,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
     out.global_path = global_path_.empty() ? nullptr : &global_path_;
     out.robot_trajectory = trajectory_.empty() ? nullptr : &trajectory_;
     out.humans = world.humans;
+    out.human_trajectories = human_trajectories_;
     out.solve_time_ms = result.cycle_ms;
     for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
     return result;
@@ -86,6 +111,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
     if (Status s = plan_global(world); !s) {
       need_plan_ = true;
       trajectory_.clear();
+      human_trajectories_.clear();
       return finish(Status(s.code(), "global planner: " + s.message()));
     }
   }
@@ -95,10 +121,13 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
   request.global_path = &global_path_;
   request.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;
   request.world = &world;
+  predict(world);
+  request.predictions = predictions_;
   optim::PlanResult plan = band_planner_->plan(request);
   result.solver_iterations = plan.solver_iterations;
   result.goal_reached = plan.goal_reached;
   trajectory_ = std::move(plan.trajectory);
+  human_trajectories_ = std::move(plan.human_trajectories);
   if (!plan.status) {
     need_plan_ = true;  // the band was dropped; a fresh global path helps when the way changed
     return finish(Status(plan.status.code(), "band planner: " + plan.status.message()));

@@ -4,7 +4,9 @@
 //
 // A cycle: update every costmap node; plan a global path on the global planner node when there is a
 // new goal, when the last one is older than `replan_period`, or after the local planner failed;
-// run the band planner node on the local costmap; hand the output to every sink. Any failure gives
+// predict every tracked human with the predictors node's default predictor (when the pipeline has
+// one); run the band planner node on the local costmap with the predictions; hand the output to
+// every sink. Any failure gives
 // a zero command and a status in the result; nothing throws.
 #pragma once
 
@@ -43,6 +45,8 @@ class PipelineRunner {
   [[nodiscard]] const Path& global_path() const { return global_path_; }
   [[nodiscard]] double global_path_length() const { return global_length_; }
   [[nodiscard]] const TimedPath& trajectory() const { return trajectory_; }
+  // The optimised human bands of the last cycle (t from that cycle).
+  [[nodiscard]] const std::vector<HumanPrediction>& human_trajectories() const { return human_trajectories_; }
   [[nodiscard]] const Costmap* global_costmap() const;
   [[nodiscard]] const optim::BandPlanner& band_planner() const { return *band_planner_; }
 
@@ -50,6 +54,7 @@ class PipelineRunner {
   PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
+  void predict(const WorldSnapshot& world);
 
   Pipeline& pipeline_;
   RunnerSettings settings_;
@@ -59,6 +64,10 @@ class PipelineRunner {
   LayeredCostmap* local_costmap_ = nullptr;
   GlobalPlanner* global_planner_ = nullptr;
   optim::BandPlanner* band_planner_ = nullptr;
+  PredictorSet* predictors_ = nullptr;
+  std::vector<int> predict_ids_;
+  std::vector<HumanPrediction> predictions_;
+  std::vector<HumanPrediction> human_trajectories_;
   std::vector<std::pair<std::string, Sink*>> sinks_;
   std::optional<Pose2D> goal_;
   bool need_plan_ = true;

@@ -4,9 +4,10 @@
 // The suite loads the plugin libraries of the build tree through the real registry
 // (PluginSearchPath::standard), so a new term plugin is covered as soon as it is built. Each term is
 // configured with its schema defaults, for a differential-drive and for a holonomic robot, prepared
-// once with a small synthetic cycle (a 10-knot robot band, a costmap with a few lethal cells, two
-// humans with predictions, one via point), and then evaluated on 50 seeded random windows placed as
-// its signature says. A term must:
+// once with a small synthetic cycle (a 10-knot robot band, a costmap with a few lethal cells, three
+// humans with predictions, two of them with human bands — one ahead, one 1.8 m away — in DualBand
+// mode, one via point), and then evaluated on 50 seeded random windows placed as its signature says:
+// robot, human, robot-and-human and human-pair windows alike. A term must:
 //   - declare a signature within term.hpp's bounds;
 //   - write exactly its declared residuals, all finite, the same on a second call, without
 //     allocating (operator new is counted below), and return true;
@@ -108,9 +109,12 @@ struct SyntheticCycle {
     // The robot drives 4.5 m along +x; knots 0.5 m and 0.4 s apart (1.25 m/s: velocity
     // penalties are active).
     for (int i = 0; i < kBandSize; ++i) robot_band.push_back({0.5 * i, 0.0, 0.0, i + 1 < kBandSize ? 0.4 : 0.0});
-    // Human 1 walks towards the robot 0.8 m to its left; it has a band of its own for human terms.
+    // Human 1 walks towards the robot 0.8 m to its left; human 2 crosses 1.8 m away. Both have
+    // bands of their own (human 3, farther, has none).
     for (int i = 0; i < kBandSize; ++i)
       human_band.push_back({4.5 - 0.45 * i, 0.8, std::numbers::pi, i + 1 < kBandSize ? 0.4 : 0.0});
+    for (int i = 0; i < kBandSize; ++i)
+      human2_band.push_back({1.5 + 0.04 * i, -1.0 + 0.16 * i, std::numbers::pi / 2, i + 1 < kBandSize ? 0.4 : 0.0});
 
     hanav::GridGeometry g;
     g.size_x = 80;
@@ -138,15 +142,21 @@ struct SyntheticCycle {
     h1.state = hanav::HumanState::kMoving;
     hanav::HumanTrack h2;
     h2.id = 2;
-    h2.pose = {2.0, -1.2, std::numbers::pi / 2};
+    h2.pose = {1.5, -1.0, std::numbers::pi / 2};
     h2.velocity = {0.1, 0.4, 0.0};
     h2.radius = 0.25;
     h2.state = hanav::HumanState::kMoving;
+    hanav::HumanTrack h3;
+    h3.id = 3;
+    h3.pose = {2.0, -2.2, 0.0};
+    h3.velocity = {0.3, 0.0, 0.0};
+    h3.radius = 0.3;
+    h3.state = hanav::HumanState::kMoving;
     world.time = 10.0;
     world.robot.pose = {0.0, 0.0, 0.0};
     world.robot.velocity = {0.3, 0.0, 0.1};
     world.goal = hanav::Pose2D{4.5, 0.0, 0.0};
-    world.humans = {h1, h2};
+    world.humans = {h1, h2, h3};
     for (const hanav::HumanTrack& h : world.humans) {
       hanav::HumanPrediction p;
       p.human_id = h.id;
@@ -157,6 +167,11 @@ struct SyntheticCycle {
       predictions.push_back(p);
     }
     via_points = {{2.0, 0.3, 0.0}};
+    const std::vector<Knot>* bands[] = {&human_band, &human2_band};
+    for (int b = 0; b < 2; ++b) {
+      const hanav::HumanTrack& h = world.humans[static_cast<std::size_t>(b)];
+      banded.push_back({h.id, h.radius, *bands[b], &predictions[static_cast<std::size_t>(b)].path, h.velocity, 1.1, h.state});
+    }
   }
 
   hanav::TermCycle cycle(const hanav::RobotLimits& limits) const {
@@ -170,11 +185,15 @@ struct SyntheticCycle {
     c.goal_velocity = {};
     c.robot_band = robot_band;
     c.penalty_epsilon = 0.05;
+    c.banded_humans = banded;
+    c.mode = hanav::PlanningMode::kDualBand;
     return c;
   }
 
   std::vector<Knot> robot_band;
   std::vector<Knot> human_band;
+  std::vector<Knot> human2_band;
+  std::vector<hanav::BandedHuman> banded;
   hanav::Costmap costmap;
   hanav::Point2D lethal_cell;
   hanav::WorldSnapshot world;
@@ -203,23 +222,37 @@ std::pair<int, int> first_index_range(const TermSignature& s, int band_size) {
   return {0, -1};
 }
 
-bool reads_robot(const TermSignature& s) { return s.bands != TermBands::kHuman; }
+bool reads_robot(const TermSignature& s) { return s.bands == TermBands::kRobot || s.bands == TermBands::kRobotAndHuman; }
 bool reads_human(const TermSignature& s) { return s.bands != TermBands::kRobot; }
+bool reads_human2(const TermSignature& s) { return s.bands == TermBands::kHumanPair; }
 
+// A window as the band problem binds it: the first banded human (id 1, index 0) for human windows,
+// and the second (id 2, index 1) as `human2` of human-pair windows; all bands have kBandSize knots
+// with the same time steps.
 struct Window {
   std::vector<Knot> robot;
   std::vector<Knot> human;
+  std::vector<Knot> human2;
   hanav::TermInput input;
 
   void bind(int first) {
     input.robot = robot;
     input.human = human;
+    input.human2 = human2;
     input.first_index = first;
     input.band_size = kBandSize;
     input.time_at_first = 0.0;
     for (int i = 0; i < first; ++i) input.time_at_first += synthetic().robot_band[static_cast<std::size_t>(i)].dt;
     input.human_id = 1;
     input.human_radius = 0.3;
+    input.human_index = human.empty() ? -1 : 0;
+    input.human_band_size = human.empty() ? 0 : kBandSize;
+    input.human_time_at_first = human.empty() ? 0.0 : input.time_at_first;
+    input.human2_index = human2.empty() ? -1 : 1;
+    input.human2_id = human2.empty() ? 0 : 2;
+    input.human2_radius = 0.25;
+    input.human2_band_size = human2.empty() ? 0 : kBandSize;
+    input.human2_time_at_first = human2.empty() ? 0.0 : input.time_at_first;
   }
 };
 
@@ -247,6 +280,7 @@ Window random_window(const TermSignature& s, std::mt19937& rng) {
   Window w;
   if (reads_robot(s)) w.robot = perturb(synthetic().robot_band);
   if (reads_human(s)) w.human = perturb(synthetic().human_band);
+  if (reads_human2(s)) w.human2 = perturb(synthetic().human2_band);
   w.bind(first);
   return w;
 }
@@ -255,7 +289,7 @@ Window random_window(const TermSignature& s, std::mt19937& rng) {
 Window nudged(const Window& w, std::mt19937& rng) {
   std::uniform_real_distribution<double> nudge(-1e-4, 1e-4);
   Window out = w;
-  for (std::vector<Knot>* band : {&out.robot, &out.human}) {
+  for (std::vector<Knot>* band : {&out.robot, &out.human, &out.human2}) {
     for (Knot& k : *band) {
       k.x += nudge(rng);
       k.y += nudge(rng);
@@ -277,6 +311,7 @@ Window degenerate_window(const TermSignature& s, Knot at, double dt) {
     knot.dt = first + k + 1 < kBandSize ? dt : 0.0;
     if (reads_robot(s)) w.robot.push_back(knot);
     if (reads_human(s)) w.human.push_back(knot);
+    if (reads_human2(s)) w.human2.push_back(knot);
   }
   w.bind(first);
   return w;
@@ -429,7 +464,7 @@ TEST_P(TermConformance, ConstraintFormJacobianMatchesCentralDifferences) {
     // Central differences over every knot variable of the window (robot knots, then human knots).
     double worst = 0.0;
     int column = 0;
-    for (std::vector<Knot>* band : {&w.robot, &w.human}) {
+    for (std::vector<Knot>* band : {&w.robot, &w.human, &w.human2}) {
       for (Knot& k : *band) {
         for (double* v : {&k.x, &k.y, &k.theta, &k.dt}) {
           const double saved = *v, h = 1e-6;
@@ -480,7 +515,7 @@ TEST_P(TermConformance, DegenerateWindowsGiveFiniteResiduals) {
   }
   // Zero time steps with knots apart (infinite speeds if divided by naively).
   Window apart = random_window(signature_, rng_);
-  for (std::vector<Knot>* band : {&apart.robot, &apart.human})
+  for (std::vector<Knot>* band : {&apart.robot, &apart.human, &apart.human2})
     for (Knot& k : *band) k.dt = 0.0;
   apart.bind(apart.input.first_index);
   expect_well_formed(evaluate(apart.input, true), true, "zero time steps, knots apart");

@@ -64,6 +64,11 @@ Status DynamicObstacleTerm::prepare(const TermCycle& cycle) {
   humans_.clear();
   if (cycle.world != nullptr) {
     for (const HumanTrack& h : cycle.world->humans) {
+      // A human with a band of its own is kept clear of by the social terms, not counted twice.
+      if (std::any_of(cycle.banded_humans.begin(), cycle.banded_humans.end(),
+                      [&](const BandedHuman& b) { return b.id == h.id; })) {
+        continue;
+      }
       const MovingDisc disc{h.id, h.pose.x, h.pose.y, h.velocity.vx, h.velocity.vy, h.radius};
       if (std::isfinite(disc.x) && std::isfinite(disc.y) && std::isfinite(disc.vx) && std::isfinite(disc.vy) &&
           std::isfinite(disc.radius)) {

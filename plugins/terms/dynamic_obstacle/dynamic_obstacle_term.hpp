@@ -18,7 +18,8 @@
 // here to leave room for more humans.) A term has at most 8 residuals: max_obstacles ≤ 4 with
 // inflation, ≤ 8 without.
 //
-// `prepare` picks, per interior knot, the max_obstacles humans nearest to that knot at its time on
+// Humans with a band of their own this cycle (TermCycle::banded_humans) are skipped: the social terms
+// keep the robot clear of them. `prepare` picks, per interior knot, the max_obstacles humans nearest to that knot at its time on
 // the current band (TEB adds an edge for every dynamic obstacle at every interior knot; with few
 // humans that is the same). The Jacobian is analytic (TEB's is numeric); t is fixed, so only the
 // knot's x and y enter.

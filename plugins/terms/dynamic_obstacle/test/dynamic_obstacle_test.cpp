@@ -45,11 +45,14 @@ struct Fixture {
         term.configure(hanav::testing::params_from_schema(DynamicObstacleTerm::schema(), overrides), host);
     EXPECT_TRUE(s) << s.message();
   }
-  void prepare(std::vector<hanav::HumanTrack> humans, std::vector<Knot> knots, bool with_world = true) {
+  void prepare(std::vector<hanav::HumanTrack> humans, std::vector<Knot> knots, bool with_world = true,
+               std::vector<hanav::BandedHuman> banded = {}) {
     world.humans = std::move(humans);
     band = std::move(knots);
+    banded_ = std::move(banded);
     hanav::TermCycle cycle;
     cycle.world = with_world ? &world : nullptr;
+    cycle.banded_humans = banded_;
     cycle.robot_band = band;
     cycle.penalty_epsilon = kEpsilon;
     ASSERT_TRUE(term.prepare(cycle));
@@ -63,6 +66,7 @@ struct Fixture {
   DynamicObstacleTerm term;
   hanav::WorldSnapshot world;
   std::vector<Knot> band;
+  std::vector<hanav::BandedHuman> banded_;
 };
 
 TEST(DynamicObstacleTerm, ResidualLayout) {
@@ -125,6 +129,22 @@ TEST(DynamicObstacleTerm, EachKnotTakesItsNearestHumansAtItsTime) {
   g.prepare({human(1, 1.0, 0.9), human(2, 1.0, -1.2, 0, 0, 1.0)}, straight_band());
   ASSERT_EQ(g.term.selected(2).size(), 1u);
   EXPECT_EQ(g.term.selected(2)[0].id, 2);
+}
+
+TEST(DynamicObstacleTerm, HumansWithABandOfTheirOwnAreNotCountedTwice) {
+  Fixture f({{"max_obstacles", std::int64_t{2}}});
+  hanav::BandedHuman banded;
+  banded.id = 3;
+  f.prepare({human(1, 0.5, 0.6), human(2, 2.0, 1.0), human(3, 3.0, 0.0, -2.0, 0.0)}, straight_band(), true, {banded});
+  for (int knot = 1; knot <= 3; ++knot)
+    for (const auto& h : f.term.selected(knot)) EXPECT_NE(h.id, 3) << "knot " << knot;
+  EXPECT_EQ(f.term.selected(2).size(), 2u);  // humans 1 and 2 instead
+  // With every human banded the term binds no window.
+  hanav::BandedHuman b1, b2;
+  b1.id = 1;
+  b2.id = 2;
+  f.prepare({human(1, 0.5, 0.6), human(2, 2.0, 1.0)}, straight_band(), true, {b1, b2});
+  EXPECT_EQ(f.term.signature().residuals, 0);
 }
 
 TEST(DynamicObstacleTerm, NoWorldOrNoHumansGivesZero) {
