@@ -44,6 +44,8 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::real("yaw_goal_tolerance", 0.2).unit("rad").range(0.0, 7.0).doc("goal reached within this heading error"),
       ParamSpec::integer("feasibility_check_poses", 5).range(0, 1000).doc("first poses checked on the costmap"),
       ParamSpec::integer("control_look_ahead_poses", 1).range(1, 100).doc("poses used to compute the command"),
+      ParamSpec::real("global_plan_viapoint_sep", -0.1).unit("m").range(-1.0, 100.0)
+          .doc("via points for the via_point term every this far along the global path (<= 0: none; TEB)"),
       ParamSpec::real("solve_budget_ms", 50.0).unit("ms").range(0.1, 10000.0).doc("deadline of one solve"),
       // The liveness guard (framework/optim/liveness.hpp; docs/band_planner.md).
       ParamSpec::boolean("liveness_guard", true).doc("report stalled / oscillating plans and re-initialise the band"),

@@ -42,6 +42,7 @@ BandPlannerSettings BandPlannerSettings::from(const Params& p) {
   s.feasibility_check_poses = static_cast<int>(p.integer("feasibility_check_poses"));
   s.control_look_ahead_poses = static_cast<int>(p.integer("control_look_ahead_poses"));
   s.solve_budget_ms = p.real("solve_budget_ms");
+  s.global_plan_viapoint_sep = p.real("global_plan_viapoint_sep");
   s.liveness.enabled = p.boolean("liveness_guard");
   s.liveness.stall_timeout_s = p.real("stall_timeout_s");
   s.liveness.progress_distance = p.real("stall_progress_distance");
@@ -236,7 +237,7 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   cycle.world = request.world;
   cycle.costmap = request.costmap;
   cycle.human_predictions = request.predictions;
-  cycle.via_points = request.via_points;
+  cycle.via_points = request.via_points.empty() ? std::span<const Pose2D>(via_points_) : request.via_points;
   cycle.robot = &robot_;
   cycle.start_velocity = request.robot.velocity;
   cycle.goal_velocity = request.goal_velocity;
@@ -307,6 +308,14 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     return result;
   }
   const double remaining = local_path(request, local_);
+  // TEB updateViaPointsContainer: a via point every >= global_plan_viapoint_sep along the local path.
+  via_points_.clear();
+  if (settings_.global_plan_viapoint_sep > 0.0 && request.via_points.empty()) {
+    for (std::size_t i = 1; i < local_.size(); ++i) {
+      const Pose2D& last = via_points_.empty() ? local_.front() : via_points_.back();
+      if (planar_norm(local_[i].x - last.x, local_[i].y - last.y) >= settings_.global_plan_viapoint_sep) via_points_.push_back(local_[i]);
+    }
+  }
   const Pose2D& local_goal = local_.back();
   if (planar_norm(local_goal.x - local_.front().x, local_goal.y - local_.front().y) < 1e-6 &&
       std::abs(normalize_angle(local_goal.theta - local_.front().theta)) < 1e-6) {
@@ -341,6 +350,10 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     }
     result.last_solve = solved;
     result.solver_iterations += solved.iterations;
+    if (solved.status == SolveStatus::kInfeasible) {
+      return fail(std::move(result), Status::no_solution(fmt::format("solver '{}': the hard constraints cannot all be met",
+                                                                   solver_name_)));
+    }
     if (solved.status == SolveStatus::kNumericalFailure || solved.status == SolveStatus::kInvalidProblem) {
       return fail(std::move(result), Status(StatusCode::kNumericalFailure,
                                             fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))));

@@ -48,6 +48,7 @@ struct BandPlannerSettings {
   int feasibility_check_poses = 5;
   int control_look_ahead_poses = 1;
   double solve_budget_ms = 50.0;
+  double global_plan_viapoint_sep = -0.1;
   LivenessSettings liveness;
   HumanBandSettings humans;
   static BandPlannerSettings from(const Params& band_planner_params);
@@ -67,7 +68,7 @@ struct PlanRequest {
   const Path* global_path = nullptr;             // from the robot towards the goal
   const Costmap* costmap = nullptr;              // local costmap; may be null (no obstacles, no check)
   const WorldSnapshot* world = nullptr;          // humans for dynamic-obstacle terms; may be null
-  std::span<const Pose2D> via_points;
+  std::span<const Pose2D> via_points;            // empty: every global_plan_viapoint_sep along the path
   std::span<const HumanPrediction> predictions;    // by human id; human bands start from them
   const std::vector<int>* banded_humans = nullptr;  // the mode policy's choice; null: the node's own rule
   PlanningMode mode = PlanningMode::kSingleBand;
@@ -124,6 +125,7 @@ class BandPlanner {
   Band band_;
   LivenessMonitor liveness_;
   HumanBands human_bands_;
+  std::vector<Pose2D> via_points_;  // taken from the local path when the request has none
   BandProblem problem_;
   std::vector<BoundTerm> bound_;
   Path local_;

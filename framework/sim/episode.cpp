@@ -194,7 +194,10 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
       driver->read_state(robot);
     }
     if (!humans.step(t, dt, map, planner ? planner.get() : nullptr, request.robot_present ? robot : far_away,
-                     request.robot_present ? log.robot_radius : 0.0, fault)) {
+                     request.robot_present ? log.robot_radius : 0.0,
+                     request.robot_present ? std::span<const HumanPrediction>(runner->human_trajectories())
+                                           : std::span<const HumanPrediction>(),
+                     fault)) {
       log.end = EpisodeEnd::kSimulatorFault;
       log.end_reason = fault;
       log.end_time = t;

@@ -51,7 +51,7 @@ void Humans::update_presence(double time) {
 }
 
 bool Humans::step(double time, double dt, const Costmap& map, GlobalPlanner* planner, const RobotState& robot,
-                  double robot_radius, std::string& fault) {
+                  double robot_radius, std::span<const HumanPrediction> planner_predictions, std::string& fault) {
   previous_ = present_;
   HumanWorldView view;
   view.time = time;
@@ -60,6 +60,7 @@ bool Humans::step(double time, double dt, const Costmap& map, GlobalPlanner* pla
   view.robot = robot;
   view.robot_radius = robot_radius;
   view.planner = planner;
+  view.planner_predictions = planner_predictions;
   for (Agent& a : agents_) {
     if (!a.present) continue;
     if (!a.model->step(view, dt, a.track)) {

@@ -27,9 +27,11 @@ class Humans {
 
   // Humans present at `time` (appear at start_time, leave after end_time).
   void update_presence(double time);
-  // Advances every present human by dt. False (and `fault` filled) on a model's numeric failure.
+  // Advances every present human by dt. `planner_predictions`: what the robot's planner expects of
+  // each human (its optimised human bands; the `ideal` model follows them). False (and `fault`
+  // filled) on a model's numeric failure.
   bool step(double time, double dt, const Costmap& map, GlobalPlanner* planner, const RobotState& robot,
-            double robot_radius, std::string& fault);
+            double robot_radius, std::span<const HumanPrediction> planner_predictions, std::string& fault);
 
   [[nodiscard]] std::span<const HumanTrack> present() const { return present_; }
   [[nodiscard]] std::span<const HumanTrack> previous() const { return previous_; }

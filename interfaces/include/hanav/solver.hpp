@@ -40,10 +40,13 @@ class ProblemView {
 
   [[nodiscard]] virtual int num_variables() const = 0;
   [[nodiscard]] virtual int num_residuals() const = 0;
-  // Changes whenever groups, blocks or the Jacobian structure change.
+  // Changes whenever groups, blocks or the Jacobian structure change; unique in the process (a new
+  // problem never repeats the version of another, even at the same address).
   [[nodiscard]] virtual std::uint64_t structure_version() const = 0;
 
   [[nodiscard]] virtual std::span<const double> values() const = 0;
+  // Takes the values as given: angles are NOT wrapped (a solver that owns its parameters, e.g. Ceres,
+  // wraps them itself or uses apply_update).
   virtual void set_values(std::span<const double> values) = 0;
   // x <- x (+) delta: plain addition, angles wrapped.
   virtual void apply_update(std::span<const double> delta) = 0;
@@ -61,6 +64,8 @@ class ProblemView {
   [[nodiscard]] virtual std::span<const VariableGroup> groups() const = 0;
   [[nodiscard]] virtual int num_blocks() const = 0;
   [[nodiscard]] virtual ResidualBlock block(int index) const = 0;
+  // Not thread-safe: a problem evaluates one block at a time (it reuses scratch buffers); a solver
+  // that evaluates in threads gives each thread its own problem or serialises the calls.
   // Evaluates block `index` at the given group values (one pointer per group of the block, each
   // to `size` doubles). `jacobian` is null or residual_count x (sum of group sizes), row-major.
   virtual bool evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
@@ -93,7 +98,8 @@ struct SolveOptions {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
-enum class SolveStatus : int { kConverged = 0, kMaxIterations, kDeadline, kNumericalFailure, kInvalidProblem };
+// kInfeasible (ABI 1.1): a constrained solver found no point satisfying the hard constraints.
+enum class SolveStatus : int { kConverged = 0, kMaxIterations, kDeadline, kNumericalFailure, kInvalidProblem, kInfeasible };
 
 constexpr const char* to_string(SolveStatus s) {
   switch (s) {
@@ -102,6 +108,7 @@ constexpr const char* to_string(SolveStatus s) {
     case SolveStatus::kDeadline: return "deadline";
     case SolveStatus::kNumericalFailure: return "numerical_failure";
     case SolveStatus::kInvalidProblem: return "invalid_problem";
+    case SolveStatus::kInfeasible: return "infeasible";
   }
   return "unknown";
 }

@@ -103,7 +103,7 @@ struct TermCycle {
   std::span<const Knot> robot_band;                      // the band as initialised this cycle
   double penalty_epsilon = 0.1;                          // the band planner's safety margin (TEB)
   // ABI 1.1: the human bands of this cycle, in band order (TermInput::human_index indexes it), and
-  // the planning mode. `human_predictions` holds the predictions of humans without a band.
+  // the planning mode. `human_predictions` holds every predicted human, with a band or without.
   std::span<const BandedHuman> banded_humans;
   PlanningMode mode = PlanningMode::kSingleBand;
 };

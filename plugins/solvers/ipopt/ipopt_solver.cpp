@@ -38,6 +38,8 @@ SolveStatus to_solve_status(Ipopt::ApplicationReturnStatus status, bool deadline
     case Ipopt::Invalid_Problem_Definition:
     case Ipopt::Invalid_Option:
       return SolveStatus::kInvalidProblem;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::kInfeasible;
     default:
       return SolveStatus::kNumericalFailure;  // infeasible, diverging, restoration, NaN, errors
   }
@@ -130,11 +132,13 @@ SolveResult IpoptSolver::solve(ProblemView& problem, const SolveOptions& options
   result.max_constraint_violation = nlp_->max_constraint_violation();
 
   const bool usable = status != SolveStatus::kNumericalFailure && status != SolveStatus::kInvalidProblem &&
-                      nlp_->finalized() && std::isfinite(nlp_->final_objective());
+                      status != SolveStatus::kInfeasible && nlp_->finalized() && std::isfinite(nlp_->final_objective());
   if (!usable) {
     problem.set_values(start_values_);
     result.final_cost = result.initial_cost;
-    return finish(status == SolveStatus::kInvalidProblem ? status : SolveStatus::kNumericalFailure);
+    return finish(status == SolveStatus::kInvalidProblem || status == SolveStatus::kInfeasible
+                      ? status
+                      : SolveStatus::kNumericalFailure);
   }
   // Ipopt moved angles as plain numbers: wrap them back onto (-pi, pi].
   result_values_.assign(nlp_->final_values().begin(), nlp_->final_values().end());
