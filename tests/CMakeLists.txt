@@ -1,6 +1,7 @@
 # Tests (GoogleTest through ctest). Labels: unit, integration. Plugin unit tests live beside each
 # plugin (plugins/<kind>/<name>/test) and are registered by hanav_plugin().
 add_subdirectory(fixtures/plugins)
+add_subdirectory(fixtures/abi_1_1)
 
 function(hanav_unit_test name)
   add_executable(${name} ${ARGN})
@@ -26,6 +27,8 @@ add_subdirectory(integration)
 hanav_unit_test(band_planner_test unit/band_planner_test.cpp)
 hanav_unit_test(liveness_test unit/liveness_test.cpp)
 hanav_unit_test(band_problem_test unit/band_problem_test.cpp)
+hanav_unit_test(abi_compat_test unit/abi_compat_test.cpp)
+add_dependencies(abi_compat_test fixture_abi_1_1)
 hanav_unit_test(human_bands_test unit/human_bands_test.cpp)
 target_compile_definitions(human_bands_test PRIVATE HANAV_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}")
 add_dependencies(human_bands_test hanav_lm)
