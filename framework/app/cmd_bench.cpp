@@ -35,7 +35,7 @@ int run_bench(const GlobalOptions& options, const BenchCommandOptions& bench) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& r : records) {
       out.push_back({{"problem", r.problem},   {"solver", r.solver},         {"poses", r.poses},
-                     {"humans", r.humans},     {"median_ms", r.median_ms},   {"p95_ms", r.p95_ms},
+                     {"humans", r.humans},     {"human_bands", r.human_bands},     {"median_ms", r.median_ms},   {"p95_ms", r.p95_ms},
                      {"max_ms", r.max_ms},     {"iterations", r.iterations}, {"final_cost", r.final_cost},
                      {"max_violation", r.max_violation}, {"status", r.status}});
     }

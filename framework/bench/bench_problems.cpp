@@ -57,12 +57,13 @@ void fill_rect(Costmap& map, double x0, double y0, double x1, double y1) {
     }
 }
 
-BenchProblem make(const std::string& layout, int poses, int humans) {
+BenchProblem make(const std::string& layout, int poses, int humans, bool banded = false) {
   BenchProblem p;
   p.layout = layout;
   p.target_poses = poses;
   p.humans = humans;
-  p.name = fmt::format("{}/{}/{}", layout, poses, humans);
+  p.human_bands = banded ? humans : 0;
+  p.name = banded ? fmt::format("{}/{}/hb{}", layout, poses, humans) : fmt::format("{}/{}/{}", layout, poses, humans);
   // About 0.2 m per pose at the PR2's speed and dt_ref = 0.3 s.
   const double length = 0.2 * poses;
   if (layout == "straight") {
@@ -114,6 +115,18 @@ BenchProblem make(const std::string& layout, int poses, int humans) {
     t.state = HumanState::kMoving;
     p.world.humans.push_back(t);
   }
+  if (banded) {
+    for (const HumanTrack& t : p.world.humans) {
+      HumanPrediction prediction;
+      prediction.human_id = t.id;
+      for (int k = 0; k <= 60; ++k) {
+        const double time = 0.1 * k;
+        prediction.path.push_back(
+            {{t.pose.x + time * t.velocity.vx, t.pose.y + time * t.velocity.vy, t.pose.theta}, t.velocity, time});
+      }
+      p.predictions.push_back(std::move(prediction));
+    }
+  }
   return p;
 }
 
@@ -136,6 +149,8 @@ std::vector<BenchProblem> make_bench_problems() {
   for (const char* layout : {"straight", "l_turn", "corridor_pillars"})
     for (int poses : {50, 100})
       for (int humans : {0, 2, 5}) problems.push_back(make(layout, poses, humans));
+  for (const char* layout : {"straight", "l_turn", "corridor_pillars"})
+    for (int humans : {1, 2, 3, 5}) problems.push_back(make(layout, 50, humans, /*banded=*/true));
   return problems;
 }
 

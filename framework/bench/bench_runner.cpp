@@ -29,6 +29,15 @@ constexpr TermChoice kTerms[] = {
     {"time_optimal", 1.0, false},  {"obstacle", 1.0, true},       {"dynamic_obstacle", 1.0, false},
 };
 
+// Joint problems (issue #8): every human-band and social term with its CoHAN defaults.
+constexpr TermChoice kHumanTerms[] = {
+    {"human_velocity", 1.0, false},     {"human_acceleration", 1.0, false}, {"human_acceleration_start", 1.0, false},
+    {"human_time_optimal", 1.0, false}, {"human_via_point", 1.0, false},    {"human_obstacle", 1.0, false},
+    {"human_kinematics", 1.0, false},   {"human_robot_safety", 1.0, false}, {"human_human_safety", 1.0, false},
+    {"ttc", 1.0, false},                {"ttc_plus", 1.0, false},           {"relative_velocity", 1.0, false},
+    {"visibility", 1.0, false},
+};
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const double pos = q * static_cast<double>(v.size() - 1);
@@ -40,10 +49,13 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 Status make_bench_planner(const PluginRegistry& registry, const std::string& solver_name, const BenchOptions& options,
-                          optim::BandPlanner& planner, std::vector<std::unique_ptr<PluginHost>>& hosts) {
+                          optim::BandPlanner& planner, std::vector<std::unique_ptr<PluginHost>>& hosts,
+                          bool human_bands) {
   const RobotLimits robot = bench_robot();
   std::vector<optim::PlannerTerm> terms;
-  for (const TermChoice& choice : kTerms) {
+  std::vector<TermChoice> choices(std::begin(kTerms), std::end(kTerms));
+  if (human_bands) choices.insert(choices.end(), std::begin(kHumanTerms), std::end(kHumanTerms));
+  for (const TermChoice& choice : choices) {
     const RegisteredPlugin* entry = registry.find(PluginKind::kTerm, choice.plugin);
     if (entry == nullptr) return Status::not_found(fmt::format("bench: term plugin '{}' is not registered", choice.plugin));
     PluginPtr<Term> term;
@@ -71,6 +83,11 @@ Status make_bench_planner(const PluginRegistry& registry, const std::string& sol
   settings.penalty_epsilon = 0.1;
   settings.solve_budget_ms = 10000.0;
   settings.feasibility_check_poses = 0;
+  if (human_bands) {
+    settings.humans.max_bands = optim::kMaxHumanBands;
+    settings.humans.front_only = false;
+    settings.humans.radius = 1000.0;
+  }
   return planner.configure(settings, robot, std::move(terms), std::move(solver), solver_name);
 }
 
@@ -82,6 +99,8 @@ optim::PlanResult plan_once(optim::BandPlanner& planner, const BenchProblem& pro
   request.global_path = &problem.path;
   request.costmap = &problem.costmap;
   request.world = &problem.world;
+  request.predictions = problem.predictions;
+  if (problem.human_bands > 0) request.mode = PlanningMode::kDualBand;
   return planner.plan(request);
 }
 
@@ -112,17 +131,28 @@ std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::ve
     return records;
   }
   const std::vector<BenchProblem> problems = make_bench_problems();
+  const auto selected = [&](const BenchProblem& p) {
+    return options.problem_filter.empty() || p.name.find(options.problem_filter) != std::string::npos;
+  };
+  const bool any_joint = std::any_of(problems.begin(), problems.end(),
+                                     [&](const BenchProblem& p) { return p.human_bands > 0 && selected(p); });
   for (const std::string& solver : solvers) {
-    optim::BandPlanner planner;
+    optim::BandPlanner robot_planner, joint_planner;
     std::vector<std::unique_ptr<PluginHost>> hosts;
-    status = make_bench_planner(registry, solver, options, planner, hosts);
+    status = make_bench_planner(registry, solver, options, robot_planner, hosts);
     if (!status) return records;
+    if (any_joint) {
+      status = make_bench_planner(registry, solver, options, joint_planner, hosts, /*human_bands=*/true);
+      if (!status) return records;
+    }
     for (const BenchProblem& problem : problems) {
-      if (!options.problem_filter.empty() && problem.name.find(options.problem_filter) == std::string::npos) continue;
+      if (!selected(problem)) continue;
+      optim::BandPlanner& planner = problem.human_bands > 0 ? joint_planner : robot_planner;
       BenchRecord record;
       record.problem = problem.name;
       record.solver = solver;
       record.humans = problem.humans;
+      record.human_bands = problem.human_bands;
       std::vector<double> times;
       optim::PlanResult last;
       for (int k = 0; k < options.repetitions; ++k) {
@@ -134,6 +164,8 @@ std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::ve
           request.global_path = &problem.path;
           request.costmap = &problem.costmap;
           request.world = &problem.world;
+          request.predictions = problem.predictions;
+          if (problem.human_bands > 0) request.mode = PlanningMode::kDualBand;
           SolveOptions solve;
           solve.max_iterations = options.converged_max_iterations;
           solve.function_tolerance = 1e-12;
@@ -161,11 +193,12 @@ std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::ve
 
 std::string markdown_table(const std::vector<BenchRecord>& records) {
   std::string out =
-      "| problem | solver | poses | humans | median ms | p95 ms | max ms | iterations | final cost | max violation | status |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      "| problem | solver | poses | humans | human bands | median ms | p95 ms | max ms | iterations | final cost | max "
+      "violation | status |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const BenchRecord& r : records) {
-    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {:.6g} | {:.3g} | {} |\n", r.problem,
-                       r.solver, r.poses, r.humans, r.median_ms, r.p95_ms, r.max_ms, r.iterations, r.final_cost,
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {:.6g} | {:.3g} | {} |\n", r.problem,
+                       r.solver, r.poses, r.humans, r.human_bands, r.median_ms, r.p95_ms, r.max_ms, r.iterations, r.final_cost,
                        r.max_violation, r.status);
   }
   return out;

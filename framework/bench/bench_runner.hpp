@@ -18,6 +18,7 @@ struct BenchRecord {
   std::string solver;
   int poses = 0;            // band size after the last repetition
   int humans = 0;
+  int human_bands = 0;      // humans planned as bands (0 for robot-only problems)
   double median_ms = 0.0;   // one planning cycle: outer x inner iterations, from a fresh band
   double p95_ms = 0.0;
   double max_ms = 0.0;
@@ -42,11 +43,14 @@ struct BenchOptions {
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,
-// kinematics_diff_drive, time_optimal, obstacle, dynamic_obstacle) from `registry`.
+// kinematics_diff_drive, time_optimal, obstacle, dynamic_obstacle) from `registry`; with
+// `human_bands`, also every human-band and social term (kHumanTerms), and up to 8 human bands.
 Status make_bench_planner(const PluginRegistry& registry, const std::string& solver, const BenchOptions& options,
-                          optim::BandPlanner& planner, std::vector<std::unique_ptr<PluginHost>>& hosts);
+                          optim::BandPlanner& planner, std::vector<std::unique_ptr<PluginHost>>& hosts,
+                          bool human_bands = false);
 
-// One plan() call on `problem` from a fresh band.
+// One plan() call on `problem` from a fresh band (joint problems in DualBand mode, with their
+// predictions).
 optim::PlanResult plan_once(optim::BandPlanner& planner, const BenchProblem& problem);
 
 std::vector<BenchRecord> run_bench(const PluginRegistry& registry, const std::vector<std::string>& solvers,

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <span>
 
+#include "hanav/sdk/social.hpp"
+
 namespace hanav::framework::eval {
 
 namespace {
@@ -179,14 +181,8 @@ void compute_social(const sim::EpisodeLog& log, EpisodeMetrics& m) {
 }  // namespace
 
 double disc_time_to_collision(double rx, double ry, double vx, double vy, double combined_radius) {
-  // |r + v t| = R  <=>  |v|^2 t^2 + 2 (r.v) t + |r|^2 - R^2 = 0; the earlier root (metrics.md).
-  const double a = vx * vx + vy * vy;
-  if (a <= 0.0) return kInf;
-  const double b = rx * vx + ry * vy;
-  const double discriminant = b * b - a * (rx * rx + ry * ry - combined_radius * combined_radius);
-  if (discriminant < 0.0) return kInf;
-  const double t = (-b - std::sqrt(discriminant)) / a;
-  return t >= 0.0 ? t : kInf;
+  // The one formula of the metric and the planner's ttc terms (hanav/sdk/social.hpp; metrics.md).
+  return sdk::disc_time_to_collision(rx, ry, vx, vy, combined_radius, sdk::DiscOverlap::kInfinite);
 }
 
 Status check_episode_log(const sim::EpisodeLog& log) {

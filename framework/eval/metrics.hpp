@@ -107,7 +107,9 @@ std::vector<std::pair<std::string, double>> numeric_metrics(const EpisodeMetrics
 const std::vector<std::string>& numeric_metric_names();
 
 // Disc time-to-collision of two discs at relative position (rx, ry) = p - q with relative velocity
-// (vx, vy) = v_p - v_q and summed radius R (metrics.md `min_ttc`): +inf when never.
+// (vx, vy) = v_p - v_q and summed radius R (metrics.md `min_ttc`): +inf when never, or when the
+// discs already overlap. hanav::sdk::disc_time_to_collision (hanav/sdk/social.hpp) with
+// DiscOverlap::kInfinite: the formula the planner's ttc terms use too.
 double disc_time_to_collision(double rx, double ry, double vx, double vy, double combined_radius);
 
 }  // namespace hanav::framework::eval

@@ -77,9 +77,10 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   const SolverCapabilities caps = solver_->capabilities();
   for (const PlannerTerm& t : terms_) {
     const TermSignature s = t.term->signature();
-    if (s.window < 1 || s.window > kMaxTermWindow || s.residuals < 1 || s.residuals > kMaxTermResiduals) {
+    // Residuals may be 0 before the first prepare (a term with nothing to bind until it sees a cycle).
+    if (s.window < 1 || s.window > kMaxTermWindow || s.residuals < 0 || s.residuals > kMaxTermResiduals) {
       return Status::invalid(fmt::format("term '{}': unsupported signature (window {} must be 1..{}, residuals {} must be "
-                                         "1..{})", t.name, s.window, kMaxTermWindow, s.residuals, kMaxTermResiduals));
+                                         "0..{})", t.name, s.window, kMaxTermWindow, s.residuals, kMaxTermResiduals));
     }
     if (t.constraint && !caps.constraints) {
       return Status::invalid(fmt::format("term '{}' has role constraint, but solver '{}' cannot handle constraints (it "

@@ -31,11 +31,11 @@ void plan_cycle(benchmark::State& state, std::string solver, std::size_t problem
   Fixture& f = fixture();
   hanav::framework::optim::BandPlanner planner;
   std::vector<std::unique_ptr<hanav::PluginHost>> hosts;
-  if (hanav::Status s = hb::make_bench_planner(f.registry, solver, {}, planner, hosts); !s) {
+  const hb::BenchProblem& problem = f.problems[problem_index];
+  if (hanav::Status s = hb::make_bench_planner(f.registry, solver, {}, planner, hosts, problem.human_bands > 0); !s) {
     state.SkipWithError(s.message().c_str());
     return;
   }
-  const hb::BenchProblem& problem = f.problems[problem_index];
   int poses = 0;
   for (auto _ : state) {
     const auto result = hb::plan_once(planner, problem);

@@ -162,14 +162,16 @@ TEST(Cli, PlanFindsAPathOnTheAdreamMap) {
 TEST(Cli, BenchJsonHasOneRecordPerProblemAndSolver) {
   const Result r = run_stdout("bench --solver lm --repetitions 2 --problem straight/50 --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* key : {"\"problem\"", "\"solver\"", "\"poses\"", "\"humans\"", "\"median_ms\"", "\"p95_ms\"",
+  for (const char* key : {"\"problem\"", "\"solver\"", "\"poses\"", "\"humans\"", "\"human_bands\"", "\"median_ms\"", "\"p95_ms\"",
                           "\"max_ms\"", "\"iterations\"", "\"final_cost\"", "\"max_violation\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
-  // straight/50/0, straight/50/2, straight/50/5 with lm, all planned.
+  // straight/50/0, /2, /5 (robot only) and straight/50/hb1, /hb2, /hb3, /hb5 (human bands) with lm, all planned.
   std::size_t records = 0;
   for (std::size_t at = r.out.find("\"solver\": \"lm\""); at != std::string::npos; at = r.out.find("\"solver\": \"lm\"", at + 1)) ++records;
-  EXPECT_EQ(records, 3u) << r.out;
+  EXPECT_EQ(records, 7u) << r.out;
+  EXPECT_NE(r.out.find("\"human_bands\": 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"human_bands\": 0"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("\"status\": \"ok\""), r.out.find("\"status\""));
   EXPECT_EQ(run("bench --solver no_such_solver").exit_code, 1);
 }

@@ -2,5 +2,5 @@
 hanav_plugin(acceleration
   SOURCES acceleration_term.cpp
   ENTRY plugin.cpp
-  LIBRARIES hanav_term_common
+  LIBRARIES hanav_term_motion
   TESTS test/acceleration_test.cpp)

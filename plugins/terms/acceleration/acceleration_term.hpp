@@ -23,22 +23,21 @@
 //
 // `variant: auto` is holonomic iff the robot's max_vel_y > 0 and acc_lim_y > 0 (CoHAN
 // AddEdgesAcceleration: non-holonomic if max_vel_y == 0 or acc_lim_y == 0). Start and goal velocities
-// come from TermCycle (body frame: vx, vy, omega). The Jacobian is analytic (TEB's is numeric).
+// come from TermCycle (body frame: vx, vy, omega). The Jacobian is analytic (TEB's is numeric). The
+// penalties are terms::AccelerationPenalty, shared with `human_acceleration`.
 #pragma once
-
-#include <cstdint>
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
-#include "terms/common/band_kinematics.hpp"
+#include "terms/common/acceleration_penalty.hpp"
 
 namespace hanav::plugins {
 
-enum class AccelerationPart : std::uint8_t { kInterior, kStart, kGoal };
+using AccelerationPart = terms::AccelerationPart;
 
 class AccelerationTerm : public Term {
  public:
-  enum class Variant : std::uint8_t { kDiffDrive, kHolonomic };
+  using Variant = terms::MotionVariant;
 
   static ParamSchema schema();
 
@@ -48,39 +47,16 @@ class AccelerationTerm : public Term {
   bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const override;
   bool evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const override;
 
-  [[nodiscard]] Variant variant() const { return variant_; }
+  [[nodiscard]] Variant variant() const { return penalty_.variant(); }
   [[nodiscard]] AccelerationPart part() const { return part_; }
 
  protected:
   explicit AccelerationTerm(AccelerationPart part) : part_(part) {}
 
  private:
-  // `constraint`: write the signed form (two rows per limit) instead of the penalties. `rows`: bit r
-  // set = compute limit r (theta is the last); the others are left untouched.
-  // `headings`: terms::heading_of the window's first knots (two inside the band, one at its ends).
-  static constexpr unsigned kAllRows = ~0u;
-  bool evaluate_interior(const TermInput& input, const terms::Heading* headings, std::span<double> residuals,
-                         double* jacobian, bool constraint, unsigned rows = kAllRows) const;
-  bool evaluate_boundary(const TermInput& input, const terms::Heading* headings, std::span<double> residuals,
-                         double* jacobian, bool constraint, unsigned rows = kAllRows) const;
-  // The penalty residuals alone (evaluate with a null Jacobian), bit for bit those of the above.
-  void evaluate_interior_values(const TermInput& input, const terms::Heading* headings,
-                                std::span<double> residuals) const;
-  void evaluate_boundary_values(const TermInput& input, const terms::Heading* headings,
-                                std::span<double> residuals) const;
-
   AccelerationPart part_;
-  Variant variant_ = Variant::kDiffDrive;
-  bool exact_arc_length_ = false;
-  double acc_lim_x_ = 0.0;
-  double acc_lim_y_ = 0.0;
-  double acc_lim_theta_ = 0.0;
-  double sqrt_weight_x_ = 1.0;
-  double sqrt_weight_y_ = 1.0;
-  double sqrt_weight_theta_ = 1.0;
-  double epsilon_ = 0.1;       // TermCycle's default until the first prepare
-  Twist2D boundary_velocity_;  // start: the measured velocity; goal: the goal velocity
-  terms::HeadingMemo heading_;  // heading_of, remembering the last knot's (see band_kinematics.hpp)
+  terms::AccelerationPenalty penalty_;  // the robot profile's limits (terms/common/acceleration_penalty.hpp)
+  Twist2D boundary_velocity_;           // start: the measured velocity; goal: the goal velocity
 };
 
 // TEB EdgeAcceleration(Holonomic): every three consecutive knots.

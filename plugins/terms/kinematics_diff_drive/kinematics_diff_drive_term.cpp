@@ -1,20 +1,8 @@
 #include "kinematics_diff_drive_term.hpp"
 
-#include <algorithm>
 #include <cmath>
 
-#include "hanav/sdk/penalties.hpp"
-#include "terms/common/band_kinematics.hpp"
-#include "terms/common/penalty_derivatives.hpp"
-
 namespace hanav::plugins {
-
-namespace {
-using terms::column;
-using terms::kTheta;
-using terms::kX;
-using terms::kY;
-}  // namespace
 
 ParamSchema KinematicsDiffDriveTerm::schema() {
   ParamSchema schema;
@@ -28,8 +16,8 @@ ParamSchema KinematicsDiffDriveTerm::schema() {
 }
 
 Status KinematicsDiffDriveTerm::configure(const Params& params, PluginHost& /*host*/) {
-  sqrt_weight_nh_ = std::sqrt(params.real("weight_nh"));
-  sqrt_weight_forward_drive_ = std::sqrt(params.real("weight_forward_drive"));
+  kinematics_ = {.sqrt_weight_nh = std::sqrt(params.real("weight_nh")),
+                 .sqrt_weight_forward_drive = std::sqrt(params.real("weight_forward_drive"))};
   return Status::ok();
 }
 
@@ -44,38 +32,9 @@ TermSignature KinematicsDiffDriveTerm::signature() const {
 bool KinematicsDiffDriveTerm::evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const {
   const Knot& a = input.robot[0];
   const Knot& b = input.robot[1];
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
   const terms::Heading heading_a = heading_(a);
   const terms::Heading heading_b = heading_(b);
-  const double ca = heading_a.cos;
-  const double sa = heading_a.sin;
-  const double cb = heading_b.cos;
-  const double sb = heading_b.sin;
-  const double arc = (ca + cb) * dy - (sa + sb) * dx;
-  const double forward = dx * ca + dy * sa;
-  residuals[0] = sqrt_weight_nh_ * std::abs(arc);
-  residuals[1] = sqrt_weight_forward_drive_ * sdk::penalty_bound_from_below(forward, 0.0, 0.0);
-
-  if (jacobian != nullptr) {
-    std::fill_n(jacobian, 2 * 2 * kKnotSize, 0.0);
-    double* nh = jacobian;
-    double* fd = jacobian + 2 * kKnotSize;
-    const double sign = sqrt_weight_nh_ * (arc >= 0.0 ? 1.0 : -1.0);
-    nh[column(0, kX)] = sign * (sa + sb);
-    nh[column(0, kY)] = -sign * (ca + cb);
-    nh[column(0, kTheta)] = sign * (-sa * dy - ca * dx);
-    nh[column(1, kX)] = -sign * (sa + sb);
-    nh[column(1, kY)] = sign * (ca + cb);
-    nh[column(1, kTheta)] = sign * (-sb * dy - cb * dx);
-    const double slope = sqrt_weight_forward_drive_ * terms::penalty_bound_from_below_derivative(forward, 0.0, 0.0);
-    fd[column(0, kX)] = -slope * ca;
-    fd[column(0, kY)] = -slope * sa;
-    fd[column(0, kTheta)] = slope * (-dx * sa + dy * ca);
-    fd[column(1, kX)] = slope * ca;
-    fd[column(1, kY)] = slope * sa;
-  }
-  return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
+  return kinematics_.evaluate(a, b, heading_a, heading_b, residuals, jacobian);
 }
 
 }  // namespace hanav::plugins

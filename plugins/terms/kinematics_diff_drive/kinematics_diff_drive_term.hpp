@@ -12,12 +12,14 @@
 // the chord with both headings); r1 penalises the backward component of the step (ε = 0, as TEB:
 // otherwise it pushes the first knots away from the start). The Jacobian is analytic (TEB's
 // linearizeOplus); at r0 = 0 it takes the + branch of |·|, so JᵀJ is the Gauss-Newton matrix of
-// the squared arc condition on both sides.
+// the squared arc condition on both sides. The residuals are terms::DiffDriveKinematics, shared
+// with `human_kinematics`.
 #pragma once
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
 #include "terms/common/band_kinematics.hpp"
+#include "terms/common/diff_drive_kinematics.hpp"
 
 namespace hanav::plugins {
 
@@ -30,9 +32,8 @@ class KinematicsDiffDriveTerm final : public Term {
   bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const override;
 
  private:
-  double sqrt_weight_nh_ = 1.0;
-  double sqrt_weight_forward_drive_ = 1.0;
-  terms::HeadingMemo heading_;  // cos, sin of the last knot (the next window's first; band_kinematics.hpp)
+  terms::DiffDriveKinematics kinematics_;  // the residuals (terms/common/diff_drive_kinematics.hpp)
+  terms::HeadingMemo heading_;             // cos, sin of the last knot (the next window's first; band_kinematics.hpp)
 };
 
 }  // namespace hanav::plugins

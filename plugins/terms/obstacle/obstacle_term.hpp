@@ -30,18 +30,17 @@
 //
 // The framework's obstacle weight adaptation (TEB weight_adapt_factor, applied to weight_obstacle
 // only) is not visible to a term; if the framework scales this term's YAML weight it scales e1 too.
-// The Jacobian is analytic (TEB's is numeric): d d / d p = (p − c) / ‖p − c‖ (0 at p = c).
+// The Jacobian is analytic (TEB's is numeric): d d / d p = (p − c) / ‖p − c‖ (0 at p = c). The cell
+// collection, the association and the residuals are shared with `human_obstacle` (terms/common).
 #pragma once
 
-#include <array>
-#include <cstdint>
 #include <span>
 #include <vector>
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
-#include "terms/common/penalty_derivatives.hpp"
-#include "terms/common/point_buckets.hpp"
+#include "terms/common/clearance.hpp"
+#include "terms/common/costmap_obstacles.hpp"
 
 namespace hanav::plugins {
 
@@ -60,34 +59,16 @@ class ObstacleTerm final : public Term {
   [[nodiscard]] std::span<const Point2D> associated(int knot) const;
 
  private:
-  struct KnotObstacles {
-    int count = 0;
-    std::array<Point2D, terms::kMaxTermResiduals> centres{};
-  };
-  struct Candidate {
-    double distance = 0.0;
-    int point = 0;
-  };
-  void associate(const Knot& knot, KnotObstacles& out);
-
   double min_obstacle_dist_ = 0.3;
-  double inflation_dist_ = 0.6;
-  double sqrt_weight_obstacle_ = 1.0;
-  double sqrt_weight_inflation_ = 1.0;
-  double cost_exponent_ = 1.0;
   double behind_robot_dist_ = 1.5;
-  double force_inclusion_factor_ = 1.5;
-  double cutoff_factor_ = 5.0;
-  int max_per_knot_ = 4;
-  int slots_ = 1;  // obstacles evaluated per knot this cycle (<= max_per_knot_), set by prepare
-  bool inflated_ = true;
+  int slots_ = 1;  // obstacles evaluated per knot this cycle (<= max_obstacles_per_knot), set by prepare
   double robot_radius_ = 0.0;
-  double epsilon_ = 0.1;  // TermCycle's default until the first prepare
+  double epsilon_ = 0.1;               // TermCycle's default until the first prepare
+  terms::ClearancePenalty clearance_;  // the residuals of one obstacle (terms/common/clearance.hpp)
 
-  std::vector<Point2D> points_;        // obstacle centres of this cycle
-  std::vector<KnotObstacles> knots_;   // indexed by knot
-  std::vector<Candidate> candidates_;  // scratch of associate()
-  terms::PointBuckets buckets_;        // points_ by position, for associate()
+  std::vector<Point2D> points_;                  // obstacle centres of this cycle
+  std::vector<terms::AttachedObstacles> knots_;  // indexed by knot
+  terms::ObstacleAssociation association_;       // points_ to knots (terms/common/costmap_obstacles.hpp)
 };
 
 }  // namespace hanav::plugins

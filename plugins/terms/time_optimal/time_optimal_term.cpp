@@ -1,7 +1,6 @@
 #include "time_optimal_term.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "terms/common/time_step.hpp"
 
 namespace hanav::plugins {
 
@@ -16,12 +15,7 @@ TermSignature TimeOptimalTerm::signature() const {
 }
 
 bool TimeOptimalTerm::evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const {
-  residuals[0] = input.robot[0].dt;
-  if (jacobian != nullptr) {
-    std::fill_n(jacobian, 2 * kKnotSize, 0.0);
-    jacobian[3] = 1.0;  // d r / d ΔT_i
-  }
-  return std::isfinite(residuals[0]);
+  return terms::time_step_residual(input.robot[0], 1.0, residuals, jacobian);
 }
 
 }  // namespace hanav::plugins

@@ -1,5 +1,5 @@
 hanav_plugin(velocity
   SOURCES velocity_term.cpp
   ENTRY plugin.cpp
-  LIBRARIES hanav_term_common
+  LIBRARIES hanav_term_motion
   TESTS test/velocity_test.cpp)

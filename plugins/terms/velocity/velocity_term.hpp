@@ -14,23 +14,19 @@
 // The limits are the robot profile's (PluginHost::robot()). The holonomic form is CoHAN's, with ε
 // on vx and none on vy; upstream TEB later dropped ε on vx and added max_vel_trans (not modelled).
 // CoHAN adds this edge once per human band (mission_spec.md §2.6 Q1); hanav adds it once, as TEB.
-// The Jacobian is analytic (TEB's is numeric).
+// The Jacobian is analytic (TEB's is numeric). The penalty itself is terms::VelocityPenalty, shared
+// with `human_velocity`.
 #pragma once
-
-#include <cstdint>
 
 #include "hanav/params.hpp"
 #include "hanav/term.hpp"
+#include "terms/common/velocity_penalty.hpp"
 
 namespace hanav::plugins {
 
-namespace terms {
-struct Heading;  // terms/common/band_kinematics.hpp
-}  // namespace terms
-
 class VelocityTerm final : public Term {
  public:
-  enum class Variant : std::uint8_t { kDiffDrive, kHolonomic };
+  using Variant = terms::MotionVariant;
 
   static ParamSchema schema();
 
@@ -40,22 +36,10 @@ class VelocityTerm final : public Term {
   bool evaluate(const TermInput& input, std::span<double> residuals, double* jacobian) const override;
   bool evaluate_constraints(const TermInput& input, std::span<double> g, double* jacobian) const override;
 
-  [[nodiscard]] Variant variant() const { return variant_; }
+  [[nodiscard]] Variant variant() const { return penalty_.variant(); }
 
  private:
-  // The residuals alone: all of evaluate() without a Jacobian, its first step with one.
-  bool evaluate_values(const Knot& a, const Knot& b, const terms::Heading& heading_a,
-                       std::span<double> residuals) const;
-  Variant variant_ = Variant::kDiffDrive;
-  bool exact_arc_length_ = false;
-  double max_vel_x_ = 0.0;
-  double max_vel_x_backwards_ = 0.0;
-  double max_vel_y_ = 0.0;
-  double max_vel_theta_ = 0.0;
-  double sqrt_weight_x_ = 1.0;
-  double sqrt_weight_y_ = 1.0;
-  double sqrt_weight_theta_ = 1.0;
-  double epsilon_ = 0.1;  // TermCycle's default until the first prepare
+  terms::VelocityPenalty penalty_;  // the limits of the robot profile (terms/common/velocity_penalty.hpp)
 };
 
 }  // namespace hanav::plugins
