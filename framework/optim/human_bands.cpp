@@ -100,7 +100,12 @@ void HumanBands::initialise(const HumanTrack& h, const TimedPath& prediction, co
     warm = elapsed >= 0.0 && planar_norm(expected.x - h.pose.x, expected.y - h.pose.y) <= settings_.jump_distance;
   }
   const double warm_until = warm ? previous.back().t - elapsed : -1.0;
-  const std::size_t n = robot_band.size();
+  // The band covers the robot's knots up to the end of the prediction (where nothing is known of the
+  // human any more, there is nothing to pair), at least two knots.
+  std::size_t n = 1;
+  double horizon = 0.0;
+  while (n < robot_band.size() && horizon + robot_band[n - 1].dt <= prediction.back().t + 1e-9) horizon += robot_band[n++ - 1].dt;
+  n = std::max<std::size_t>(n, 2);
   s.band.resize(n);
   double t = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -8,8 +8,9 @@
 // (or with an empty one) gets no band this cycle.
 //
 // A band is initialised from the human's prediction resampled at the robot band's knot times
-// (human knot i paired with robot knot i; a prediction shorter than the band holds its last pose),
-// with knot 0 at the tracked pose, fixed, and the last knot fixed or free (`human_band_free_goal`).
+// (human knot i paired with robot knot i), up to the prediction's end: a prediction shorter than the
+// robot band gives a shorter human band (nothing is paired where nothing is predicted), at least two
+// knots. Knot 0 is at the tracked pose, fixed; the last knot fixed or free (`human_band_free_goal`).
 // Across cycles a band is warm-started per human id: the previous optimised band, advanced by the
 // elapsed time and resampled the same way; it is rebuilt from the prediction when the tracked pose is
 // farther than `human_band_jump_distance` from where that band expected the human. A band whose

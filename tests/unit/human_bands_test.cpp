@@ -108,16 +108,18 @@ TEST(HumanBands, ABandStartsAtTheTrackAndFollowsThePredictionAtTheRobotKnotTimes
   bands.update(world, nullptr, predictions, robot);
   ASSERT_EQ(bands.count(), 1);
   const hanav::BandedHuman& h = bands.banded()[0];
-  ASSERT_EQ(h.band.size(), robot.size());  // human knot i paired with robot knot i
+  ASSERT_EQ(h.band.size(), 6u);  // robot knots 0..5 (t = 0 .. 1.5 s): up to the prediction's end
   EXPECT_EQ(h.id, 3);
   EXPECT_EQ(h.prediction, &predictions[0].path);
   EXPECT_DOUBLE_EQ(h.start_velocity.vx, -1.0);
   EXPECT_DOUBLE_EQ(h.nominal_speed, 1.0);
   for (std::size_t i = 0; i < h.band.size(); ++i) {
-    const double t = std::min(0.3 * static_cast<double>(i), 1.5);  // the prediction's end is held
+    const double t = 0.3 * static_cast<double>(i);  // human knot i at robot knot i's time
     EXPECT_NEAR(h.band[i].x, 4.0 - t, 1e-12) << i;
     EXPECT_NEAR(h.band[i].y, 1.0, 1e-12);
-    EXPECT_DOUBLE_EQ(h.band[i].dt, robot[i].dt);
+    if (i + 1 < h.band.size()) {
+      EXPECT_DOUBLE_EQ(h.band[i].dt, robot[i].dt);
+    }
   }
   EXPECT_DOUBLE_EQ(h.band.back().dt, 0.0);
   // No prediction, an empty one, or one with NaN: no band, the robot plans alone.

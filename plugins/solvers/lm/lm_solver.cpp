@@ -56,6 +56,18 @@ void LmSolver::prepare_structure(const ProblemView& problem) {
   }
   normal_.resize(n_, bandwidth_);
   damped_.resize(n_, bandwidth_);
+  // The envelope of J^T J: row c reaches back to the first column of any residual row touching c.
+  envelope_.assign(static_cast<std::size_t>(n_), std::numeric_limits<int>::max());
+  for (int r = 0; r < m_; ++r) {
+    if (row_begin_[r + 1] == row_begin_[r]) continue;
+    const int first = cols_[order_[row_begin_[r]]];
+    for (int p = row_begin_[r]; p < row_begin_[r + 1]; ++p) {
+      int& e = envelope_[static_cast<std::size_t>(cols_[order_[p]])];
+      e = std::min(e, first);
+    }
+  }
+  for (int c = 0; c < n_; ++c) envelope_[static_cast<std::size_t>(c)] = std::min(envelope_[static_cast<std::size_t>(c)], c);
+  damped_.set_envelope(envelope_);
   jac_.resize(static_cast<std::size_t>(nnz));
   residuals_.resize(static_cast<std::size_t>(m_));
   trial_residuals_.resize(static_cast<std::size_t>(m_));

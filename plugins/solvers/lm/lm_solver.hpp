@@ -54,6 +54,7 @@ class LmSolver final : public Solver {
   std::vector<int> rows_, cols_, order_, row_begin_;
   std::vector<double> jac_, residuals_, trial_residuals_, gradient_, step_;
   BandedMatrix normal_, damped_;
+  std::vector<int> envelope_;  // first column of each row of J^T J
 };
 
 }  // namespace hanav::plugins::lm

@@ -191,6 +191,28 @@ TEST(BandedCholesky, FactorizingAShiftedSourceEqualsShiftingFirst) {
   }
 }
 
+// An envelope (rows that reach back less far than the bandwidth, as the robot-only slices of a
+// joint problem) gives the factor of the full band, bit for bit, skipping the zeros.
+TEST(BandedCholesky, TheEnvelopeSkipsZerosAndKeepsTheFactor) {
+  const int n = 60, kd = 27;
+  BandSystem s = random_band_system(n, kd, 11);
+  // Rows 30.. reach back only 11 columns: clear what lies left of that.
+  std::vector<int> first(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    first[static_cast<std::size_t>(i)] = i < 30 ? std::max(0, i - kd) : i - 11;
+    for (int j = std::max(0, i - kd); j < first[static_cast<std::size_t>(i)]; ++j) s.band.at(i, j) = 0.0;
+  }
+  BandedMatrix full = s.band;
+  ASSERT_TRUE(full.factorize());
+  BandedMatrix source = s.band;
+  BandedMatrix factor;
+  factor.resize(n, kd);
+  factor.set_envelope(first);
+  ASSERT_TRUE(factor.factorize(source, 0.0));
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - kd); j <= i; ++j) EXPECT_EQ(factor.at(i, j), full.at(i, j)) << "(" << i << ", " << j << ")";
+}
+
 TEST(BandedCholesky, SolvesARandomSpdBandSystemLikeADenseSolve) {
   const int n = 30, kd = 5;
   std::mt19937 rng(7);
