@@ -68,3 +68,10 @@ set_tests_properties(solver_scenarios_test PROPERTIES LABELS scenario)
 add_dependencies(solver_scenarios_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation
                  hanav_lm hanav_ceres hanav_ipopt hanav_velocity hanav_acceleration hanav_kinematics_diff_drive
                  hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
+hanav_unit_test(hateb_scenarios_test scenarios/hateb_scenarios_test.cpp)
+target_link_libraries(hateb_scenarios_test PRIVATE nlohmann_json::nlohmann_json)
+set_tests_properties(hateb_scenarios_test PROPERTIES LABELS scenario)
+# Every plugin hateb_local uses: all term plugins (the conformance suite's list) and the rest.
+hanav_term_plugin_targets(term_plugins)
+add_dependencies(hateb_scenarios_test hanav_sim_base hanav_ideal hanav_scripted hanav_astar hanav_static_map
+                 hanav_inflation hanav_lm hanav_constant_velocity ${term_plugins})

@@ -90,6 +90,21 @@ std::string timing_csv(const sim::EpisodeLog& log) {
   return out;
 }
 
+std::string plans_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,band,knot,x,y,theta,knot_t\n";
+  for (const sim::CycleSample& c : log.cycles) {
+    const std::size_t begin = std::min<std::size_t>(c.plan_begin, log.plan_knots.size());
+    const std::size_t end = std::min<std::size_t>(begin + c.plan_count, log.plan_knots.size());
+    int knot = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const sim::PlanKnot& k = log.plan_knots[i];
+      if (i > begin && log.plan_knots[i - 1].band != k.band) knot = 0;
+      out += fmt::format("{},{},{},{},{},{},{}\n", num(c.t), k.band, knot++, num(k.x), num(k.y), num(k.theta), num(k.t));
+    }
+  }
+  return out;
+}
+
 Status write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (!file) return Status::invalid(path.string() + ": cannot create the file (" + std::strerror(errno) + ")");
@@ -106,7 +121,8 @@ Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& 
   const std::pair<const char*, std::string> files[] = {{"steps.csv", steps_csv(log)},
                                                        {"humans.csv", humans_csv(log)},
                                                        {"events.csv", events_csv(log)},
-                                                       {"timing.csv", timing_csv(log)}};
+                                                       {"timing.csv", timing_csv(log)},
+                                                       {"plans.csv", plans_csv(log)}};
   for (const auto& [name, text] : files) {
     if (Status s = write_text_file(folder / name, text); !s) return s;
   }

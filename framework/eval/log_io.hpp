@@ -6,7 +6,9 @@
 //   events.csv  t,event,object,detail   event = mode | contact | human_goal | end, in time order
 //               (at equal times in that order); object = human id, 0 for a map obstacle
 //   timing.csv  t,cycle_ms,solver_iterations,status,mode                 (one row per planning cycle)
-// The first three hold only simulated quantities, printed with a fixed number of decimals, so the
+//   plans.csv   t,band,knot,x,y,theta,knot_t   every cycle's plans: band 0 is the robot's band, any
+//               other value the id of a human with a band; knot_t is s after the cycle's time t
+// All but timing.csv hold only simulated quantities, printed with a fixed number of decimals, so the
 // same log gives the same bytes on every run and machine (diff them to compare runs). Wall-clock
 // numbers (`cycle_ms`) are only in timing.csv.
 #pragma once
@@ -25,8 +27,9 @@ std::string steps_csv(const sim::EpisodeLog& log);
 std::string humans_csv(const sim::EpisodeLog& log);
 std::string events_csv(const sim::EpisodeLog& log);
 std::string timing_csv(const sim::EpisodeLog& log);
+std::string plans_csv(const sim::EpisodeLog& log);
 
-// Writes the four files into `folder` (created when missing), replacing older ones.
+// Writes the five files into `folder` (created when missing), replacing older ones.
 Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& folder);
 
 // Writes `text` to `path` as is (binary, no newline translation); a status naming the file on error.

@@ -9,7 +9,10 @@
 //                    the planning mode of the step (mode_colour), contacts as dashed lines.
 //   trajectory_svg   the map with the robot (filled circles of robot_radius, heading tick) and each
 //                    human (dashed circles of its radius) every ~0.5 s, coloured by time (viridis
-//                    ramp with a legend), the robot's start (square) and goal (cross).
+//                    ramp with a legend), the robot's start (square) and goal (cross), and the
+//                    plans of three cycles with human bands (as the CoHAN paper's Fig. 3: the
+//                    robot's band as dots, human bands as squares, each knot coloured by the time
+//                    it is planned for; <g class="plan">).
 #pragma once
 
 #include <string>

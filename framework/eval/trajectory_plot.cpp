@@ -48,6 +48,45 @@ Frame make_frame(const sim::EpisodeLog& log, const Costmap& map) {
   return f;
 }
 
+constexpr int kPlanSnapshots = 3;  // cycles whose plans are drawn
+
+// The plans of a few cycles as the CoHAN paper's Fig. 3 draws them: the robot's band (dots) and each
+// human band (squares), every knot coloured by the time it is planned for. The cycles: evenly
+// spread over those that planned human bands (none: nothing drawn).
+std::string plan_snapshots(const sim::EpisodeLog& log, const Frame& f, double t0, double t1) {
+  std::vector<const sim::CycleSample*> joint;
+  for (const sim::CycleSample& c : log.cycles) {
+    const std::size_t end = std::min<std::size_t>(static_cast<std::size_t>(c.plan_begin) + c.plan_count, log.plan_knots.size());
+    for (std::size_t i = c.plan_begin; i < end; ++i) {
+      if (log.plan_knots[i].band != 0) {
+        joint.push_back(&c);
+        break;
+      }
+    }
+  }
+  std::string out;
+  const int count = std::min<int>(kPlanSnapshots, static_cast<int>(joint.size()));
+  for (int k = 0; k < count; ++k) {
+    const sim::CycleSample& c = *joint[joint.size() * static_cast<std::size_t>(2 * k + 1) / static_cast<std::size_t>(2 * count)];
+    out += fmt::format("<g class=\"plan\" data-t=\"{:.2f}\"><title>plans at {:.1f} s</title>\n", c.t, c.t);
+    const std::size_t end = std::min<std::size_t>(static_cast<std::size_t>(c.plan_begin) + c.plan_count, log.plan_knots.size());
+    for (std::size_t i = c.plan_begin; i < end; ++i) {
+      const sim::PlanKnot& knot = log.plan_knots[i];
+      const double t = c.t + knot.t;
+      if (t > t1) continue;  // planned beyond the end of the run: no colour for it
+      const std::string colour = time_colour((t - t0) / (t1 - t0));
+      if (knot.band == 0) {
+        out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>\n", f.sx(knot.x), f.sy(knot.y), colour);
+      } else {
+        out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"5\" height=\"5\" fill=\"none\" stroke=\"{}\"/>\n",
+                           f.sx(knot.x) - 2.5, f.sy(knot.y) - 2.5, colour);
+      }
+    }
+    out += "</g>\n";
+  }
+  return out;
+}
+
 void draw_legend(std::string& svg, const Frame& f, double t0, double t1) {
   const double top = kTitleHeight + (f.max_y - f.min_y) * f.scale + 12.0;
   constexpr int kCells = 30;
@@ -145,7 +184,7 @@ std::string trajectory_svg(const sim::EpisodeLog& log, const Costmap& map) {
         f.sx(s.robot.x), f.sy(s.robot.y), r, colour, f.sx(s.robot.x) + r * std::cos(s.robot.theta),
         f.sy(s.robot.y) - r * std::sin(s.robot.theta));
   }
-  svg += humans + robot + labels;
+  svg += humans + robot + plan_snapshots(log, f, t0, t1) + labels;
   svg += fmt::format(
       "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"12\" height=\"12\" fill=\"none\" stroke=\"#000\" "
       "stroke-width=\"2\"><title>start</title></rect>\n",

@@ -152,7 +152,13 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           planned_once = true;
           log.reference_length = runner->global_path_length();
         }
-        log.cycles.push_back({t, cycle.cycle_ms, cycle.solver_iterations, cycle.status.code(), cycle.mode});
+        sim::CycleSample sample_cycle{t, cycle.cycle_ms, cycle.solver_iterations, cycle.status.code(), cycle.mode};
+        sample_cycle.plan_begin = static_cast<std::uint32_t>(log.plan_knots.size());
+        for (const TimedPose& p : runner->trajectory()) log.plan_knots.push_back({0, p.pose.x, p.pose.y, p.pose.theta, p.t});
+        for (const HumanPrediction& h : runner->human_trajectories())
+          for (const TimedPose& p : h.path) log.plan_knots.push_back({h.human_id, p.pose.x, p.pose.y, p.pose.theta, p.t});
+        sample_cycle.plan_count = static_cast<std::uint32_t>(log.plan_knots.size()) - sample_cycle.plan_begin;
+        log.cycles.push_back(sample_cycle);
         if (cycle.status.code() == StatusCode::kStalled || cycle.status.code() == StatusCode::kOscillating)
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         guarded("driver", [&] { return driver->send(command, t); });

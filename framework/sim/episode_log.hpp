@@ -36,6 +36,15 @@ struct StepSample {
   std::uint32_t human_count = 0;
 };
 
+// One knot of a plan of one cycle: the robot's band (band 0) or the band of human `band` (its id).
+struct PlanKnot {
+  int band = 0;
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+  double t = 0.0;  // s after the cycle's time
+};
+
 // One planning cycle (the planner runs at the pipeline's rate_hz, not every step).
 struct CycleSample {
   double t = 0.0;
@@ -43,6 +52,8 @@ struct CycleSample {
   int solver_iterations = 0;
   StatusCode status = StatusCode::kOk;
   PlanningMode mode = PlanningMode::kSingleBand;
+  std::uint32_t plan_begin = 0;   // plan_knots[plan_begin, plan_begin + plan_count): the cycle's plans
+  std::uint32_t plan_count = 0;
 };
 
 // A contact event starts (metrics.md `collisions`): the robot footprint began to overlap a human
@@ -98,6 +109,7 @@ struct EpisodeLog {
   std::vector<StepSample> steps;
   std::vector<HumanSample> humans;
   std::vector<CycleSample> cycles;
+  std::vector<PlanKnot> plan_knots;  // every cycle's robot band and human bands, flat
   std::vector<ContactEvent> contacts;
   std::vector<PlannerEvent> planner_events;
   std::vector<HumanOutcome> human_outcomes;

@@ -1,0 +1,73 @@
+# HATEB: the band planner plans the robot and the two nearest humans jointly (one band each), with
+# the human-band terms and the social terms of the published CoHAN configuration (mission_spec.md
+# §2.4, §2.5): human-robot safety, human-human safety, relative velocity and visibility on; TTC and
+# TTC-plus off. Humans without a band stay constant-velocity dynamic obstacles. No planning modes
+# yet: until the CoHAN mode policy lands, the band planner itself gives bands to the `human_bands`
+# nearest humans in front of the robot within `human_band_radius` (docs/band_planner.md).
+#
+# The robot side is teb_baseline's (min_obstacle_dist 0.1 for the paper's 1.0-1.1 m doors, max_samples
+# 100). Term weights are 1: every term carries its CoHAN component weight as a parameter (the one
+# weight convention, docs/pipelines.md). penalty_epsilon stays 0.1 (TEB / the HATEB cfg): CoHAN's yaml
+# uses 0.01, with which the robot drives at its limits and the social penalties start later; try
+# --set nodes.local_planner.params.penalty_epsilon=0.01.
+hanav_pipeline: 1
+name: hateb_local
+description: HATEB - robot and the two nearest humans planned jointly with CoHAN's social terms
+rate_hz: 10
+robot: {profile: pr2_diff}
+nodes:
+  global_costmap:
+    kind: costmap
+    layers:
+      - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
+      - {plugin: inflation, params: {inflation_radius: 0.6, cost_scaling_factor: 5.0}}
+  global_planner: {plugin: astar, inputs: {costmap: global_costmap}}
+  local_costmap:
+    kind: costmap
+    params: {rolling_window: true, width: 10, height: 10, resolution: 0.05}
+    layers:
+      - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
+      - {plugin: inflation, params: {inflation_radius: 0.4}}
+  predictions:
+    kind: predictors
+    params: {horizon_s: 5.0, dt_s: 0.1, default: velocity}
+    predictors:
+      velocity: {plugin: constant_velocity}
+  local_planner:
+    kind: band_planner
+    inputs: {costmap: local_costmap, path: global_planner, predictions: predictions}
+    params:
+      dt_ref: 0.3
+      dt_hysteresis: 0.1
+      max_samples: 100
+      inner_iterations: 5
+      outer_iterations: 4
+      penalty_epsilon: 0.1
+      human_bands: 2
+      human_band_radius: 10.0
+    solver: {plugin: lm}
+    terms:
+      # the robot (teb_baseline)
+      - {plugin: velocity}
+      - {plugin: acceleration}
+      - {plugin: acceleration_start}
+      - {plugin: kinematics_diff_drive}
+      - {plugin: time_optimal}
+      - {plugin: obstacle, adaptive_weight: true, params: {min_obstacle_dist: 0.1}}
+      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.6}}   # humans without a band
+      # the human bands (HATEB human edges)
+      - {plugin: human_velocity}
+      - {plugin: human_acceleration}
+      - {plugin: human_acceleration_start}
+      - {plugin: human_time_optimal}
+      - {plugin: human_via_point}
+      - {plugin: human_obstacle, params: {min_obstacle_dist: 0.1}}
+      - {plugin: human_kinematics}
+      # social terms (CoHAN PR2 yaml)
+      - {plugin: human_robot_safety}
+      - {plugin: human_human_safety}
+      - {plugin: relative_velocity}
+      - {plugin: visibility}
+      - {plugin: ttc, enabled: false}
+      - {plugin: ttc_plus, enabled: false}
+  driver: {plugin: sim_base, inputs: {command: local_planner}}
