@@ -56,6 +56,9 @@ Status make_bench_planner(const PluginRegistry& registry, const std::string& sol
   std::vector<TermChoice> choices(std::begin(kTerms), std::end(kTerms));
   if (human_bands) choices.insert(choices.end(), std::begin(kHumanTerms), std::end(kHumanTerms));
   for (const TermChoice& choice : choices) {
+    if (std::find(options.without_terms.begin(), options.without_terms.end(), choice.plugin) != options.without_terms.end()) {
+      continue;
+    }
     const RegisteredPlugin* entry = registry.find(PluginKind::kTerm, choice.plugin);
     if (entry == nullptr) return Status::not_found(fmt::format("bench: term plugin '{}' is not registered", choice.plugin));
     PluginPtr<Term> term;

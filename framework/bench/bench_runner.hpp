@@ -40,6 +40,7 @@ struct BenchOptions {
   int converged_max_iterations = 200;
   bool warm_start = false;  // closed-loop use (the solver conformance suite): the band is kept across cycles
   Params solver_params;     // set over the solver's defaults (names and types of its schema)
+  std::vector<std::string> without_terms;  // term plugins left out of the planner (e.g. for a test)
 };
 
 // Creates a band planner with `solver` and the standard terms (velocity, acceleration,

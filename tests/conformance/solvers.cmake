@@ -46,3 +46,12 @@ target_compile_definitions(solver_closed_loop_test PRIVATE HANAV_BUILD_PLUGIN_DI
 add_dependencies(solver_closed_loop_test ${_hanav_solver_targets} ${term_plugins})
 add_test(NAME solver_closed_loop_test COMMAND solver_closed_loop_test)
 set_tests_properties(solver_closed_loop_test PROPERTIES LABELS unit)
+
+# Joint problems (issue #8): robot + 1 and + 3 human bands with every human and social term; every
+# solver must reach lm's minimum.
+add_executable(solver_joint_test ${_hanav_solvers_dir}/solver_joint_test.cpp)
+target_link_libraries(solver_joint_test PRIVATE hanav_framework GTest::gtest_main)
+target_compile_definitions(solver_joint_test PRIVATE HANAV_BUILD_PLUGIN_DIR="${HANAV_BUILD_PLUGIN_DIR}")
+add_dependencies(solver_joint_test ${_hanav_solver_targets} ${term_plugins})
+add_test(NAME solver_joint_test COMMAND solver_joint_test)
+set_tests_properties(solver_joint_test PROPERTIES LABELS unit)
