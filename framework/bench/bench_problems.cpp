@@ -101,7 +101,19 @@ BenchProblem make(const std::string& layout, int poses, int humans, bool banded 
   p.world.robot.pose = p.path.front();
   p.world.goal = p.path.back();
   Random random(0x68616e6176ULL + static_cast<std::uint64_t>(poses * 10 + humans));
-  for (int h = 0; h < humans; ++h) {
+  for (int h = 0; layout == "beside" && h < humans; ++h) {
+    // Humans walking beside the robot's way in its direction, 1.0-2.0 m to the side: the social
+    // terms are active and nobody has to choose a side (one clear minimum; tests/conformance).
+    const double sides[] = {1.0, -1.2, 2.0, -2.2, 3.0};
+    HumanTrack t;
+    t.id = h + 1;
+    t.pose = {0.5 + 0.4 * h, sides[h % 5], 0.0};
+    t.velocity = {0.6, 0.0, 0.0};
+    t.radius = 0.3;
+    t.state = HumanState::kMoving;
+    p.world.humans.push_back(t);
+  }
+  for (int h = 0; layout != "beside" && h < humans; ++h) {
     // Humans ahead on the path, walking back towards the robot, slightly off the path.
     const std::size_t at = p.path.size() * static_cast<std::size_t>(h + 1) / static_cast<std::size_t>(humans + 1);
     const Pose2D& on = p.path[std::min(at, p.path.size() - 1)];
@@ -151,6 +163,7 @@ std::vector<BenchProblem> make_bench_problems() {
       for (int humans : {0, 2, 5}) problems.push_back(make(layout, poses, humans));
   for (const char* layout : {"straight", "l_turn", "corridor_pillars"})
     for (int humans : {1, 2, 3, 5}) problems.push_back(make(layout, 50, humans, /*banded=*/true));
+  for (int humans : {1, 3}) problems.push_back(make("beside", 30, humans, /*banded=*/true));
   return problems;
 }
 

@@ -2,7 +2,9 @@
 // (issue #3): straight, L-turn and a corridor with pillars; bands of about 50 and 100 poses;
 // 0, 2 and 5 humans as constant-velocity dynamic obstacles. Joint problems (issue #8): the same
 // layouts at about 50 poses with 1, 2, 3 and 5 humans planned as human bands ("<layout>/50/hb<k>"),
-// each from a constant-velocity prediction, with every human and social term on.
+// each from a constant-velocity prediction, with every human and social term on; and "beside/30/hb1",
+// "beside/30/hb3": 6 m of open floor with humans walking beside the robot in its direction (one
+// clear minimum, for comparisons at equal cost and the joint solver conformance suite).
 #pragma once
 
 #include <string>

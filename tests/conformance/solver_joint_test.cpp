@@ -43,40 +43,14 @@ Loaded& loaded() {
   return l;
 }
 
-// The robot drives 6 m along +x; `humans` walk beside it at 0.6 m/s, 1.0-2.0 m to the side.
+// The bench's joint problems with one clear minimum: the robot drives 6 m along +x while humans
+// walk beside it in its direction, 1.0-2.0 m to the side (bench_problems.hpp, "beside/30/hb<k>").
 hb::BenchProblem walking_beside(int humans) {
-  hb::BenchProblem p;
-  p.name = "beside/" + std::to_string(humans);
-  p.human_bands = humans;
-  p.humans = humans;
-  for (int i = 0; i <= 60; ++i) p.path.push_back({0.1 * i, 0.0, 0.0});
-  hanav::GridGeometry g;
-  g.resolution = 0.1;
-  g.origin_x = -3.0;
-  g.origin_y = -4.0;
-  g.size_x = 120;
-  g.size_y = 80;
-  p.costmap.resize(g, hanav::cost::kFree);
-  p.world.robot.pose = p.path.front();
-  p.world.goal = p.path.back();
-  const double sides[] = {1.0, -1.2, 2.0};
-  for (int h = 0; h < humans; ++h) {
-    hanav::HumanTrack t;
-    t.id = h + 1;
-    t.pose = {0.5 + 0.4 * h, sides[h], 0.0};
-    t.velocity = {0.6, 0.0, 0.0};
-    t.radius = 0.3;
-    t.state = hanav::HumanState::kMoving;
-    p.world.humans.push_back(t);
-    hanav::HumanPrediction prediction;
-    prediction.human_id = t.id;
-    for (int k = 0; k <= 60; ++k) {
-      const double time = 0.1 * k;
-      prediction.path.push_back({{t.pose.x + 0.6 * time, t.pose.y, 0.0}, t.velocity, time});
-    }
-    p.predictions.push_back(prediction);
-  }
-  return p;
+  const std::string name = "beside/30/hb" + std::to_string(humans);
+  for (hb::BenchProblem& p : hb::make_bench_problems())
+    if (p.name == name) return std::move(p);
+  ADD_FAILURE() << "no bench problem " << name;
+  return {};
 }
 
 hf::optim::PlanResult converge(const std::string& solver, const hb::BenchProblem& problem) {
