@@ -12,6 +12,8 @@ add_library(hanav_framework STATIC
   costmap/layered_costmap.cpp
   optim/band.cpp
   optim/band_problem.cpp
+  optim/band_problem_evaluation.cpp
+  optim/band_problem_jacobian.cpp
   optim/human_bands.cpp
   optim/band_planner.cpp
   optim/liveness.cpp
