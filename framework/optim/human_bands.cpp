@@ -87,10 +87,11 @@ void HumanBands::select(const WorldSnapshot& world, const std::vector<int>* requ
 }
 
 void HumanBands::initialise(const HumanTrack& h, const TimedPath& prediction, const Band& robot_band, double now,
-                            State& s) const {
+                            State& s) {
   // Warm start: the last optimised band, advanced by the elapsed time, unless the human jumped away
   // from where it expected them; beyond its end (and for a new band) the prediction.
-  TimedPath previous;
+  TimedPath& previous = previous_;
+  previous.clear();
   double elapsed = 0.0;
   bool warm = false;
   if (s.band.size() >= 2) {
@@ -120,7 +121,6 @@ void HumanBands::initialise(const HumanTrack& h, const TimedPath& prediction, co
 void HumanBands::update(const WorldSnapshot& world, const std::vector<int>* requested,
                         std::span<const HumanPrediction> predictions, const Band& robot_band) {
   active_.clear();
-  predictions_.clear();
   problem_.clear();
   banded_.clear();
   if (settings_.max_bands <= 0 && requested == nullptr) {
@@ -145,23 +145,22 @@ void HumanBands::update(const WorldSnapshot& world, const std::vector<int>* requ
     if (p == predictions.end() || p->path.empty() || !finite(p->path)) continue;  // no band without a prediction
     State& s = state_[h->id];
     initialise(*h, p->path, robot_band, world.time, s);
-    active_.push_back(h->id);
-    predictions_.push_back(&p->path);
+    active_.push_back({h, &p->path});
   }
   // Bands whose human is tracked but not selected are dropped too (rebuilt from the prediction if
   // they come back).
-  for (auto& [id, s] : state_)
-    if (std::find(active_.begin(), active_.end(), id) == active_.end()) s.band.clear();
-  for (std::size_t i = 0; i < active_.size(); ++i) {
-    const HumanTrack* h = nullptr;
-    for (const HumanTrack* candidate : selected_)
-      if (candidate->id == active_[i]) h = candidate;
-    State& s = state_[active_[i]];
+  for (auto& [id, s] : state_) {
+    const int human = id;
+    if (std::none_of(active_.begin(), active_.end(), [&](const Active& a) { return a.track->id == human; })) s.band.clear();
+  }
+  for (const Active& a : active_) {
+    const HumanTrack& h = *a.track;
+    State& s = state_[h.id];
     double speed = 0.0;
     for (const double v : s.speeds) speed += v;
     speed /= static_cast<double>(std::max<std::size_t>(1, s.speeds.size()));
-    problem_.push_back({&s.band, h->id, h->radius, settings_.free_goal});
-    banded_.push_back({h->id, h->radius, s.band, predictions_[i], h->velocity, speed, h->state});
+    problem_.push_back({&s.band, h.id, h.radius, settings_.free_goal});
+    banded_.push_back({h.id, h.radius, s.band, a.prediction, h.velocity, speed, h.state});
   }
 }
 

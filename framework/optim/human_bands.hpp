@@ -46,7 +46,6 @@ class HumanBands {
   void reset() {
     state_.clear();
     active_.clear();
-    predictions_.clear();
     problem_.clear();
     banded_.clear();
   }
@@ -73,15 +72,19 @@ class HumanBands {
     bool seen = false;           // tracked this cycle
   };
   void select(const WorldSnapshot& world, const std::vector<int>* requested, std::vector<const HumanTrack*>& out) const;
-  void initialise(const HumanTrack& h, const TimedPath& prediction, const Band& robot_band, double now, State& s) const;
+  void initialise(const HumanTrack& h, const TimedPath& prediction, const Band& robot_band, double now, State& s);
 
   HumanBandSettings settings_;
   std::map<int, State> state_;                 // per human id
-  std::vector<int> active_;                    // ids with a band this cycle, in band order
-  std::vector<const TimedPath*> predictions_;  // per active band
+  struct Active {
+    const HumanTrack* track = nullptr;
+    const TimedPath* prediction = nullptr;
+  };
+  std::vector<Active> active_;               // the humans with a band this cycle, in band order
   std::vector<HumanBand> problem_;
   std::vector<BandedHuman> banded_;
-  std::vector<const HumanTrack*> selected_;    // scratch
+  std::vector<const HumanTrack*> selected_;  // scratch
+  TimedPath previous_;                       // scratch: a band as a timed path
 };
 
 // The pose of `path` at time `t` (linear in position, shortest arc in heading; clamped to its ends).

@@ -66,9 +66,12 @@ Status PipelineRunner::plan_global(const WorldSnapshot& world) {
 }
 
 void PipelineRunner::predict(const WorldSnapshot& world) {
-  predictions_.clear();
   Predictor* predictor = predictors_ != nullptr ? predictors_->fallback() : nullptr;
-  if (predictor == nullptr || world.humans.empty()) return;
+  if (predictor == nullptr || world.humans.empty()) {
+    predictions_.clear();
+    return;
+  }
+  // Not cleared otherwise: the predictor resizes `predictions_` and reuses its paths' storage.
   predict_ids_.clear();
   for (const HumanTrack& h : world.humans)
     if (std::find(predict_ids_.begin(), predict_ids_.end(), h.id) == predict_ids_.end()) predict_ids_.push_back(h.id);
