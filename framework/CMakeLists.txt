@@ -20,6 +20,7 @@ add_library(hanav_framework STATIC
   bench/bench_problems.cpp
   bench/bench_runner.cpp
   pipeline/pipeline.cpp
+  pipeline/mode_step.cpp
   pipeline/prediction_step.cpp
   pipeline/runner.cpp
   render/png.cpp

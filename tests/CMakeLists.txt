@@ -75,6 +75,7 @@ set_tests_properties(hateb_scenarios_test PROPERTIES LABELS scenario)
 hanav_term_plugin_targets(term_plugins)
 add_dependencies(hateb_scenarios_test hanav_sim_base hanav_ideal hanav_scripted hanav_astar hanav_static_map
                  hanav_inflation hanav_lm hanav_constant_velocity hanav_goal_bayes hanav_behind_robot hanav_external
+                 hanav_cohan_modes hanav_fixed_mode hanav_human_safety hanav_human_visibility
                  ${term_plugins})
 hanav_unit_test(prediction_test unit/prediction_test.cpp)
 target_link_libraries(prediction_test PRIVATE hanav_eval)

@@ -129,7 +129,6 @@ Status evaluate_predictor(const sdk::PedestrianTable& table, Predictor& predicto
           h.pose.theta = std::atan2(h.velocity.vy, h.velocity.vx);
         }
         h.stamp = r[k].frame / step * dt;
-        h.state = HumanState::kMoving;
         histories[w].push_back(h);
       }
       world.humans.push_back(histories[w].back());

@@ -106,9 +106,12 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
         p->predictor_sets_[id] = std::move(set);
         break;
       }
-      case NodeKind::kModePolicy:
-        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the CoHAN modes issue; this build can "
-                                                   "validate them but not run them", id, to_string(node.kind)));
+      case NodeKind::kModePolicy: {
+        PluginPtr<ModePolicy> policy;
+        if (Status s = create_configured(registry, as_use, p->spec_.robot, p->hosts_, policy); !s) return s;
+        p->mode_policies_[id] = std::move(policy);
+        break;
+      }
       case NodeKind::kSource:
         return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the DDS work (a later issue); this "
                                                    "build can validate them but not run them", id, to_string(node.kind)));
@@ -131,6 +134,11 @@ optim::BandPlanner* Pipeline::band_planner(const std::string& node_id) {
 GlobalPlanner* Pipeline::global_planner(const std::string& node_id) {
   const auto it = planners_.find(node_id);
   return it == planners_.end() ? nullptr : it->second.get();
+}
+
+ModePolicy* Pipeline::mode_policy(const std::string& node_id) {
+  const auto it = mode_policies_.find(node_id);
+  return it == mode_policies_.end() ? nullptr : it->second.get();
 }
 
 Driver* Pipeline::driver(const std::string& node_id) {

@@ -1,8 +1,8 @@
 // A pipeline built from a validated PipelineSpec: plugin instances created and configured.
 //
-// This host builds costmap, predictors, global_planner, band_planner, driver and sink nodes.
-// mode_policy nodes arrive with the CoHAN modes issue, source nodes with the DDS work; building a
-// pipeline that contains one fails with kNotImplemented naming the node.
+// This host builds costmap, predictors, global_planner, mode_policy, band_planner, driver and sink
+// nodes. Source nodes arrive with the DDS work; building a pipeline that contains one fails with
+// kNotImplemented naming the node.
 #pragma once
 
 #include <map>
@@ -17,6 +17,7 @@
 #include "framework/plugin_host/plugin_registry.hpp"
 #include "hanav/driver.hpp"
 #include "hanav/global_planner.hpp"
+#include "hanav/mode_policy.hpp"
 #include "hanav/predictor.hpp"
 #include "hanav/sink.hpp"
 
@@ -43,6 +44,7 @@ class Pipeline {
   GlobalPlanner* global_planner(const std::string& node_id);
   optim::BandPlanner* band_planner(const std::string& node_id);
   Driver* driver(const std::string& node_id);
+  ModePolicy* mode_policy(const std::string& node_id);
   PredictorSet* predictors(const std::string& node_id);
   // The first node of a kind in topological order, or empty.
   [[nodiscard]] std::string first_node(NodeKind kind) const;
@@ -57,6 +59,7 @@ class Pipeline {
   std::map<std::string, PluginPtr<GlobalPlanner>> planners_;
   std::map<std::string, PluginPtr<Sink>> sinks_;
   std::map<std::string, PluginPtr<Driver>> drivers_;
+  std::map<std::string, PluginPtr<ModePolicy>> mode_policies_;
   std::map<std::string, std::unique_ptr<optim::BandPlanner>> band_planners_;
   std::map<std::string, std::unique_ptr<PredictorSet>> predictor_sets_;
 };

@@ -41,6 +41,10 @@ Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::
     }
     if (auto it = node->inputs.find("costmap"); it != node->inputs.end()) r->predict_costmap_ = pipeline.costmap(it->second);
   }
+  std::string modes_id;
+  if (auto it = band.inputs.find("modes"); it != band.inputs.end()) modes_id = it->second;
+  if (modes_id.empty()) modes_id = pipeline.first_node(NodeKind::kModePolicy);
+  r->modes_ = std::make_unique<ModeStep>(modes_id.empty() ? nullptr : pipeline.mode_policy(modes_id));
   for (const std::string& id : spec.order)
     if (LayeredCostmap* c = pipeline.costmap(id)) r->costmaps_.push_back(c);
   r->sinks_ = pipeline.sinks();
@@ -52,6 +56,12 @@ void PipelineRunner::set_goal(const Pose2D& goal) {
   goal_ = goal;
   need_plan_ = true;
 }
+
+namespace {
+bool same_pose(const Pose2D& a, const Pose2D& b) {
+  return distance(a, b) < 1e-6 && std::abs(normalize_angle(a.theta - b.theta)) < 1e-6;
+}
+}  // namespace
 
 const Costmap* PipelineRunner::global_costmap() const {
   return global_costmap_ != nullptr ? &global_costmap_->costmap() : nullptr;
@@ -67,7 +77,7 @@ Status PipelineRunner::plan_global(const WorldSnapshot& world) {
   PlanStatistics stats;
   Path path;
   const Status s = guarded("global_planner",
-                           [&] { return global_planner_->plan(global_costmap_->costmap(), world.robot.pose, *goal_, path, &stats); });
+                           [&] { return global_planner_->plan(global_costmap_->costmap(), world.robot.pose, target_, path, &stats); });
   if (!s) return s;
   if (path.size() < 2) return Status::no_solution("the global planner returned fewer than two poses");
   global_path_ = std::move(path);
@@ -77,14 +87,13 @@ Status PipelineRunner::plan_global(const WorldSnapshot& world) {
   return Status::ok();
 }
 
-void PipelineRunner::predict(const WorldSnapshot& world) {
+void PipelineRunner::predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments) {
   PredictionContext context;
   context.costmap = predict_costmap_ != nullptr ? &predict_costmap_->costmap() : nullptr;
   context.planner = predict_planner_;
   context.robot_plan = trajectory_.empty() ? nullptr : &trajectory_;
   // A human the predictor cannot serve gets an empty path (and so no band); the others go on.
-  // No mode policy runs yet (issue #10): every human gets the default predictor.
-  prediction_->run(world, {}, context);
+  prediction_->run(world, assignments, context);
 }
 
 CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
@@ -106,11 +115,35 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
     out.human_trajectories = human_trajectories_;
     out.solve_time_ms = result.cycle_ms;
     out.goal_beliefs = prediction_->beliefs();
+    if (modes_->active()) {
+      out.banded_humans = modes_->decision().banded_humans;
+      out.assessments = modes_->decision().humans;
+      out.mode_reason = modes_->decision().reason;
+    }
     for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
     return result;
   };
+  // A new navigation goal may come with any world (a source, the simulator's goal changes).
+  if (world.goal && (!goal_ || !same_pose(*world.goal, *goal_))) set_goal(*world.goal);
   if (!goal_) return finish(Status::invalid("no goal set"));
-  if (Status s = update_costmaps(world); !s) return finish(s);
+  // The layers see the humans as the previous decision assessed them; the policy this cycle's costmap.
+  if (Status s = update_costmaps(modes_->marked(world)); !s) return finish(s);
+  ModeInput mode_input;
+  mode_input.world = &world;
+  mode_input.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;
+  mode_input.global_path = global_path_.empty() ? nullptr : &global_path_;
+  mode_input.last_robot_plan = trajectory_.empty() ? nullptr : &trajectory_;
+  mode_input.last_plan_ok = last_plan_ok_;
+  (void)modes_->assess(mode_input);  // a failing policy leaves SingleBand; its reason says why
+  const ModeDecision& decision = modes_->decision();
+  result.mode = decision.mode;
+  // The goal override (backoff) is planned to while it lasts; the navigation goal after.
+  const Pose2D target = decision.goal_override.value_or(*goal_);
+  if (!same_pose(target, target_)) {
+    target_ = target;
+    need_plan_ = true;
+  }
+  last_plan_ok_ = false;
   if (need_plan_ || world.time - last_plan_time_ >= settings_.replan_period) {
     if (Status s = plan_global(world); !s) {
       need_plan_ = true;
@@ -121,15 +154,20 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
   }
   optim::PlanRequest request;
   request.robot = world.robot;
-  request.goal = *goal_;
+  request.goal = target_;
   request.global_path = &global_path_;
   request.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;
   request.world = &world;
-  predict(world);
+  if (modes_->active()) {
+    request.banded_humans = &decision.banded_humans;
+    request.mode = decision.mode;
+  }
+  predict(world, decision.predictors);
   request.predictions = prediction_->predictions();
   optim::PlanResult plan = band_planner_->plan(request);
   result.solver_iterations = plan.solver_iterations;
-  result.goal_reached = plan.goal_reached;
+  // Reaching a backoff pose, or the goal while the policy says so, is not arriving.
+  result.goal_reached = plan.goal_reached && decision.goal_reached_reportable && !decision.goal_override;
   trajectory_ = std::move(plan.trajectory);
   human_trajectories_ = std::move(plan.human_trajectories);
   if (!plan.status) {
@@ -137,6 +175,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
     return finish(Status(plan.status.code(), "band planner: " + plan.status.message()));
   }
   result.command = plan.command;
+  last_plan_ok_ = true;
   return finish(Status::ok());
 }
 

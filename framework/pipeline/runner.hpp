@@ -2,18 +2,21 @@
 // the simulator calls it at the pipeline's rate on simulated time, `hanav live` will call it on the
 // wall clock.
 //
-// A cycle: update every costmap node; plan a global path on the global planner node when there is a
-// new goal, when the last one is older than `replan_period`, or after the local planner failed;
-// predict every tracked human (PredictionStep: the band planner's default predictor, when the
-// pipeline has a predictors node); run the band planner node on the local costmap with the predictions; hand the output to
-// every sink. Any failure gives
-// a zero command and a status in the result; nothing throws.
+// A cycle: take a new navigation goal from the world when it brings one; update every costmap node
+// (the layers see the humans as the mode policy last assessed them); run the mode policy (ModeStep:
+// mode, banded humans, predictor per human, goal override) when the pipeline has one; plan a global
+// path to the goal (or the policy's override) when it is new, when the last one is older than
+// `replan_period`, or after the local planner failed; predict every tracked human (PredictionStep);
+// run the band planner node on the local costmap with the predictions and the policy's bands; hand
+// the output to every sink. Any failure gives a zero command and a status in the result; nothing
+// throws.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "framework/pipeline/mode_step.hpp"
 #include "framework/pipeline/pipeline.hpp"
 #include "framework/pipeline/prediction_step.hpp"
 #include "hanav/world.hpp"
@@ -51,13 +54,15 @@ class PipelineRunner {
   [[nodiscard]] const Costmap* global_costmap() const;
   // The goal posteriors of goal-inferring predictors in the last cycle.
   [[nodiscard]] const std::vector<GoalBelief>& goal_beliefs() const { return prediction_->beliefs(); }
+  // The mode policy's decision of the last cycle (SingleBand, nothing banded, without a policy).
+  [[nodiscard]] const ModeDecision& mode_decision() const { return modes_->decision(); }
   [[nodiscard]] const optim::BandPlanner& band_planner() const { return *band_planner_; }
 
  private:
   PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
-  void predict(const WorldSnapshot& world);
+  void predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
 
   Pipeline& pipeline_;
   RunnerSettings settings_;
@@ -68,6 +73,9 @@ class PipelineRunner {
   GlobalPlanner* global_planner_ = nullptr;
   optim::BandPlanner* band_planner_ = nullptr;
   std::unique_ptr<PredictionStep> prediction_;
+  std::unique_ptr<ModeStep> modes_;
+  Pose2D target_;             // what the global path leads to: the goal or the policy's override
+  bool last_plan_ok_ = true;
   GlobalPlanner* predict_planner_ = nullptr;     // plans human paths (predictors that plan)
   LayeredCostmap* predict_costmap_ = nullptr;
   std::vector<HumanPrediction> human_trajectories_;

@@ -59,8 +59,9 @@ void Perception::observe(double time, const Pose2D& robot, const Costmap& map, s
       seen.velocity.vx += rng_.normal(0.0, settings_.velocity_noise);
       seen.velocity.vy += rng_.normal(0.0, settings_.velocity_noise);
     }
-    const double speed = planar_norm(seen.velocity.vx, seen.velocity.vy);
-    seen.state = speed > 0.05 ? HumanState::kMoving : HumanState::kStatic;  // the tracker reports state by speed
+    // A tracker reports what it sees (pose, velocity), not CoHAN's states: the mode policy assesses
+    // them (issue #10: a noisy speed made a standing human "moving" most of the time).
+    seen.state = HumanState::kUnknown;
     out.push_back(seen);
   }
 }

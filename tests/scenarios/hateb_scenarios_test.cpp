@@ -178,3 +178,26 @@ TEST(HatebPredictors, ABandPredictorThatIsNoInstanceIsRefusedWithItsKey) {
 }
 
 }  // namespace
+
+namespace {
+
+// The CoHAN pipeline (issue #10, in progress): the mode policy runs in the cycle. Crossing in open
+// space it bands the human (DualBand) and reaches the goal; in the pillar corridor, stuck beside a
+// still human, it goes DualBand -> VelObs -> Backoff (the Table I outcome is #10's to fix).
+TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
+  auto r = run_hanav("validate " + kSource + "/configs/pipelines/cohan.yaml " + kSource + "/configs/pipelines/cohan_velobs.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  r = run_hanav("run " + kSource + "/configs/scenarios/open_space_crossing.yaml --pipeline " + kSource + "/configs/pipelines/cohan.yaml");
+  EXPECT_NE(r.out.find("success            yes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DualBand at"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Backoff at"), std::string::npos) << r.out;
+  r = run_hanav("run " + kSource + "/configs/scenarios/pillar_corridor.yaml --pipeline " + kSource + "/configs/pipelines/cohan.yaml");
+  const std::size_t dual = r.out.find("DualBand at"), velobs = r.out.find("VelObs at"), backoff = r.out.find("Backoff at");
+  ASSERT_NE(dual, std::string::npos) << r.out;
+  ASSERT_NE(velobs, std::string::npos) << r.out;
+  ASSERT_NE(backoff, std::string::npos) << r.out;
+  EXPECT_LT(dual, velobs);
+  EXPECT_LT(velobs, backoff);
+}
+
+}  // namespace

@@ -78,8 +78,10 @@ TEST(Perception, WallsHideHumansAndTheFieldOfViewIsCentredOnTheHeading) {
   std::vector<int> ids;
   for (const HumanTrack& h : seen) ids.push_back(h.id);
   EXPECT_EQ(ids, (std::vector<int>{1, 4}));
-  EXPECT_EQ(seen[0].state, HumanState::kMoving);
-  EXPECT_EQ(seen[1].state, HumanState::kStatic);
+  // The tracker reports poses and velocities; CoHAN's states are the mode policy's assessment.
+  EXPECT_EQ(seen[0].state, HumanState::kUnknown);
+  EXPECT_EQ(seen[1].state, HumanState::kUnknown);
+  EXPECT_DOUBLE_EQ(seen[0].velocity.vx, 1.0);
   EXPECT_FALSE(perception.due(0.05));  // 10 Hz tracker
   EXPECT_TRUE(perception.due(0.1));
   settings.range = 0.5;

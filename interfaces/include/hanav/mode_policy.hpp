@@ -4,7 +4,11 @@
 // mission_spec.md §3) or a fixed mode (`fixed_mode`). It decides which humans get a band, which
 // predictor serves each, and whether the goal is overridden (backoff).
 // Lifecycle: configure -> assess* . `assess` runs once per cycle, may not allocate beyond the
-// capacity of `decision`'s vectors, throw or log.
+// capacity of `decision`'s vectors, throw or log. The host hands the same `decision` every cycle;
+// the policy overwrites every field. `input.world->goal` is the navigation goal (a new goal may
+// arrive at any time); the host plans to `goal_override` while it is set and back to the
+// navigation goal after. The local costmap of `input` is this cycle's, drawn with the humans the
+// previous decision marked kStatic (CoHAN's human layers read the planner's previous states).
 #pragma once
 
 #include "hanav/costmap.hpp"

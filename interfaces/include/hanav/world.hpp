@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hanav/costmap.hpp"
@@ -45,12 +46,26 @@ struct PredictorAssignment {
   std::string predictor;  // instance id under the pipeline's `predictors` node
 };
 
+// ABI 1.2. The mode policy's assessment of one tracked human (CoHAN's situation assessment,
+// mission_spec.md §3.2).
+struct HumanAssessment {
+  int human_id = 0;
+  HumanState state = HumanState::kUnknown;  // kStatic / kMoving / kStopped / kBlocked
+  bool candidate = false;                   // within the planning radius and in front of the robot
+  bool visible = false;                     // not hidden by lethal cells of the local costmap
+};
+
 struct ModeDecision {
   PlanningMode mode = PlanningMode::kSingleBand;
   std::vector<int> banded_humans;                 // humans planned jointly with the robot
   std::vector<PredictorAssignment> predictors;    // which predictor serves which human
   std::optional<Pose2D> goal_override;            // e.g. the backoff pose
   std::string reason;                             // one line for logs and plots
+  // ABI 1.2 (appended):
+  std::vector<HumanAssessment> humans;            // every tracked human; the costmap layers draw the
+                                                  // kStatic ones from the next cycle on (as CoHAN)
+  bool goal_reached_reportable = true;            // false while backing off: reaching the override
+                                                  // or lingering near the goal is not arriving
 };
 
 struct CycleOutput {
@@ -66,6 +81,9 @@ struct CycleOutput {
   double solve_time_ms = 0.0;
   // ABI 1.2 (appended):
   std::span<const GoalBelief> goal_beliefs;       // posteriors of goal-inferring predictors this cycle
+  std::span<const int> banded_humans;             // humans planned jointly with the robot this cycle
+  std::span<const HumanAssessment> assessments;   // the mode policy's view of each human (empty without one)
+  std::string_view mode_reason;                   // the mode policy's one line (empty without one)
 };
 
 }  // namespace hanav

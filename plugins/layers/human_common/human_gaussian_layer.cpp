@@ -1,0 +1,155 @@
+#include "layers/human_common/human_gaussian_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace hanav::plugins::layers {
+
+bool any_human_assessed(std::span<const HumanTrack> humans) {
+  return std::any_of(humans.begin(), humans.end(), [](const HumanTrack& h) { return h.state != HumanState::kUnknown; });
+}
+
+bool draws_human(const HumanTrack& human, bool any_assessed, const HumanSelection& selection) {
+  // CoHAN `reset`: without states every human is drawn, whatever its twist.
+  if (!any_assessed) return selection.draw_unassessed;
+  if (human.state != HumanState::kStatic) return false;
+  const double twist = std::abs(human.velocity.vx) + std::abs(human.velocity.vy) + std::abs(human.velocity.omega);
+  return twist < selection.still_twist;  // false for a NaN twist
+}
+
+ParamSchema HumanGaussianLayer::schema(double default_amplitude) {
+  ParamSchema schema;
+  schema.add(ParamSpec::real("amplitude", default_amplitude)
+                 .range(0.0, 254.0)
+                 .doc("cost at the human's centre (A); 254 = lethal"));
+  schema.add(ParamSpec::real("radius", 1.5)
+                 .unit("m")
+                 .range(0.0, 10.0)
+                 .doc("half-side of the square drawn around a human and the cut-off radius; 0 draws nothing"));
+  schema.add(ParamSpec::boolean("variance_is_radius", true)
+                 .doc("use var = radius in the Gaussian as CoHAN does; false uses var = radius^2"));
+  schema.add(ParamSpec::real("still_twist", 1e-4)
+                 .range(0.0, 100.0)
+                 .doc("a static human is drawn only if |vx| + |vy| + |omega| (m/s + rad/s) is below this"));
+  schema.add(ParamSpec::boolean("draw_unassessed", true)
+                 .doc("draw every human when no human has an assessed state (no mode policy)"));
+  return schema;
+}
+
+Status HumanGaussianLayer::configure(const Params& params, PluginHost& host) {
+  const double amplitude = params.real("amplitude");
+  const double radius = params.real("radius");
+  const double still_twist = params.real("still_twist");
+  const std::string name(host.instance_name());
+  if (!(amplitude >= 0.0 && amplitude <= 254.0)) return Status::invalid(name + ": amplitude must be in [0, 254]");
+  if (!(radius >= 0.0 && radius <= 10.0)) return Status::invalid(name + ": radius must be in [0, 10] m");
+  if (!(still_twist >= 0.0 && std::isfinite(still_twist))) {
+    return Status::invalid(name + ": still_twist must be a finite number >= 0");
+  }
+  gaussian_ = HumanGaussian::make(amplitude, radius, params.boolean("variance_is_radius"));
+  selection_ = {still_twist, params.boolean("draw_unassessed")};
+  previous_ = WorldBounds{};
+  return Status::ok();
+}
+
+Status HumanGaussianLayer::on_geometry(const GridGeometry& geometry) {
+  if (!(geometry.resolution > 0.0) || !std::isfinite(geometry.origin_x) || !std::isfinite(geometry.origin_y)) {
+    return Status::invalid("human layer: grid resolution must be > 0 and the origin finite");
+  }
+  geometry_ = geometry;
+  has_geometry_ = true;
+  return Status::ok();
+}
+
+bool HumanGaussianLayer::pose_usable(const Pose2D& pose) const {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y)) return false;
+  return region_ != HumanGaussianRegion::kBehind || std::isfinite(pose.theta);
+}
+
+bool HumanGaussianLayer::square_on_grid(const Pose2D& pose, WorldBounds& square) const {
+  const double r = gaussian_.radius;
+  const double grid_max_x = geometry_.origin_x + geometry_.size_x * geometry_.resolution;
+  const double grid_max_y = geometry_.origin_y + geometry_.size_y * geometry_.resolution;
+  square.min_x = std::max(pose.x - r, geometry_.origin_x);
+  square.min_y = std::max(pose.y - r, geometry_.origin_y);
+  square.max_x = std::min(pose.x + r, grid_max_x);
+  square.max_y = std::min(pose.y + r, grid_max_y);
+  return !square.empty();
+}
+
+void HumanGaussianLayer::update_bounds(const LayerContext& context, WorldBounds& bounds) {
+  WorldBounds current;
+  if (has_geometry_ && gaussian_.drawable() && context.world != nullptr) {
+    const std::span<const HumanTrack> humans = context.world->humans;
+    const bool assessed = any_human_assessed(humans);
+    for (const HumanTrack& human : humans) {
+      if (!pose_usable(human.pose) || !draws_human(human, assessed, selection_)) continue;
+      WorldBounds square;
+      if (!square_on_grid(human.pose, square)) continue;
+      current.include(square.min_x, square.min_y);
+      current.include(square.max_x, square.max_y);
+    }
+  }
+  // Last cycle's squares are redrawn too: the host clears them, the other layers rewrite them.
+  if (!previous_.empty()) {
+    bounds.include(previous_.min_x, previous_.min_y);
+    bounds.include(previous_.max_x, previous_.max_y);
+  }
+  if (!current.empty()) {
+    bounds.include(current.min_x, current.min_y);
+    bounds.include(current.max_x, current.max_y);
+  }
+  previous_ = current;
+}
+
+void HumanGaussianLayer::update_costs(const LayerContext& context, Costmap& master, const CellBounds& window) {
+  if (context.world == nullptr || !gaussian_.drawable() || !(master.resolution() > 0.0)) return;
+  const CellBounds clip{std::max(window.min_x, 0), std::max(window.min_y, 0),
+                        std::min(window.max_x, static_cast<int>(master.size_x())),
+                        std::min(window.max_y, static_cast<int>(master.size_y()))};
+  if (clip.empty()) return;
+  const std::span<const HumanTrack> humans = context.world->humans;
+  const bool assessed = any_human_assessed(humans);
+  for (const HumanTrack& human : humans) {
+    if (pose_usable(human.pose) && draws_human(human, assessed, selection_)) draw(human.pose, master, clip);
+  }
+}
+
+void HumanGaussianLayer::draw(const Pose2D& pose, Costmap& master, const CellBounds& clip) const {
+  const GridGeometry& g = master.geometry();
+  const double res = g.resolution;
+  const double r = gaussian_.radius;
+  // Cells whose centre origin + (i + 0.5)·res lies in [c − r, c + r], clamped in floating point
+  // before the conversion so that a far-away human cannot overflow an int.
+  const auto first_cell = [&](double centre, double origin, int lo, int hi) {
+    return static_cast<int>(std::clamp(std::ceil((centre - r - origin) / res - 0.5), double(lo), double(hi)));
+  };
+  const auto end_cell = [&](double centre, double origin, int lo, int hi) {
+    return static_cast<int>(std::clamp(std::floor((centre + r - origin) / res - 0.5) + 1.0, double(lo), double(hi)));
+  };
+  const int x0 = first_cell(pose.x, g.origin_x, clip.min_x, clip.max_x);
+  const int x1 = end_cell(pose.x, g.origin_x, clip.min_x, clip.max_x);
+  const int y0 = first_cell(pose.y, g.origin_y, clip.min_y, clip.max_y);
+  const int y1 = end_cell(pose.y, g.origin_y, clip.min_y, clip.max_y);
+  const bool behind_only = region_ == HumanGaussianRegion::kBehind;
+  const double heading_x = behind_only ? std::cos(pose.theta) : 0.0;
+  const double heading_y = behind_only ? std::sin(pose.theta) : 0.0;
+  std::uint8_t* cells = master.cells().data();
+  for (int my = y0; my < y1; ++my) {
+    const double dy = g.origin_y + (my + 0.5) * res - pose.y;
+    std::uint8_t* row = cells + static_cast<std::size_t>(my) * g.size_x;
+    for (int mx = x0; mx < x1; ++mx) {
+      std::uint8_t& cell = row[mx];
+      if (cell == cost::kUnknown) continue;
+      const double dx = g.origin_x + (mx + 0.5) * res - pose.x;
+      // HumanVisibilityLayer: only the half-plane behind the human.
+      if (behind_only && heading_x * dx + heading_y * dy > 0.0) continue;
+      std::uint8_t c = 0;
+      if (gaussian_.cost_at(planar_norm(dx, dy), c) && c > cell) cell = c;
+    }
+  }
+}
+
+}  // namespace hanav::plugins::layers

@@ -1,0 +1,245 @@
+// Unit tests of the `human_safety` layer. Expected costs are mission_spec.md §5's table (radius 1.5,
+// var = radius): trunc(150 · {1, 0.920, 0.716, 0.475}) at d = {0, 0.5, 1.0, 1.25} m.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "human_safety_layer.hpp"
+#include "layers/human_common/test/human_layer_fixture.hpp"
+
+namespace {
+
+using hanav::CellBounds;
+using hanav::HumanState;
+using hanav::plugins::HumanSafetyLayer;
+using hanav::testing::kNaN;
+using hanav::testing::make_human;
+using Fixture = hanav::testing::HumanLayerFixture<HumanSafetyLayer>;
+namespace cost = hanav::cost;
+
+double cell_distance(int dx, int dy) { return 0.05 * std::hypot(dx, dy); }
+
+TEST(HumanSafetyLayer, CostsMatchTheTable) {
+  Fixture f;
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  EXPECT_NEAR(f.at(0, 0), 150, 1);
+  EXPECT_NEAR(f.at(10, 0), 138, 1);   // 0.5 m
+  EXPECT_NEAR(f.at(0, -20), 107, 1);  // 1.0 m
+  EXPECT_NEAR(f.at(12, 16), 107, 1);  // 1.0 m on a 3-4-5 diagonal
+  EXPECT_NEAR(f.at(-25, 0), 71, 1);   // 1.25 m
+  EXPECT_NEAR(f.at(15, 20), 71, 1);   // 1.25 m
+}
+
+TEST(HumanSafetyLayer, CutOffNear1254MillimetresNotAtTheRadius) {
+  Fixture f;
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  int drawn = 0;
+  for (int dy = -50; dy <= 50; ++dy) {
+    for (int dx = -50; dx <= 50; ++dx) {
+      const double d = cell_distance(dx, dy);
+      if (d > 1.26) {
+        EXPECT_EQ(f.at(dx, dy), 0) << dx << ", " << dy;
+      } else if (d <= 1.25 + 1e-9) {
+        EXPECT_GT(f.at(dx, dy), 0) << dx << ", " << dy;
+        ++drawn;
+      }
+    }
+  }
+  EXPECT_EQ(f.at(26, 0), 0);  // 1.30 m < radius 1.5, but beyond the cut-off
+  EXPECT_EQ(f.at(30, 0), 0);  // 1.50 m = radius
+  EXPECT_GT(drawn, 1900);     // about π · 25² = 1963 cells
+}
+
+TEST(HumanSafetyLayer, VarianceRadiusSquaredOption) {
+  Fixture f({{"variance_is_radius", false}});
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  EXPECT_EQ(f.at(10, 0), 141);  // 150 · exp(−0.25 / 4.5)
+  EXPECT_EQ(f.at(23, 0), 97);   // 1.15 m: 150 / 1.15 · exp(−1.3225 / 4.5)
+  EXPECT_EQ(f.at(25, 0), 0);    // 1.25 m: beyond the cut-off (≈ 1.2 m for var = 2.25)
+}
+
+TEST(HumanSafetyLayer, KeepsTheMaximumAndNeverWritesUnknownCells) {
+  Fixture f;
+  f.set(10, 0, 200);           // would get 138
+  f.set(-10, 0, 50);           // gets 138
+  f.set(0, 0, cost::kLethal);  // stays lethal
+  f.set(0, 20, cost::kUnknown);
+  f.set(5, 5, cost::kUnknown);
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  EXPECT_EQ(f.at(10, 0), 200);
+  EXPECT_NEAR(f.at(-10, 0), 138, 1);
+  EXPECT_EQ(f.at(0, 0), cost::kLethal);
+  EXPECT_EQ(f.at(0, 20), cost::kUnknown);
+  EXPECT_EQ(f.at(5, 5), cost::kUnknown);
+  int unknown = 0;
+  for (const std::uint8_t c : f.master.cells()) unknown += c == cost::kUnknown ? 1 : 0;
+  EXPECT_EQ(unknown, 2);  // never written by the layer
+}
+
+TEST(HumanSafetyLayer, AmplitudeIsClampedToLethal) {
+  Fixture f({{"amplitude", 254.0}});
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  EXPECT_EQ(f.at(0, 0), 254);
+  EXPECT_EQ(f.at(10, 0), 233);  // trunc(233.69)
+}
+
+TEST(HumanSafetyLayer, OnlyStaticStillHumansWhenSomeHumanIsAssessed) {
+  Fixture f({}, 201, 101);  // humans at x = −3.5, −1.5, 1.5, 3.5 m
+  f.world.humans = {
+      make_human(1, -3.5, 0.0, 0.0, HumanState::kStatic), make_human(2, -1.5, 0.0, 0.0, HumanState::kMoving),
+      make_human(3, 1.5, 0.0, 0.0, HumanState::kUnknown), make_human(4, 3.5, 0.0, 0.0, HumanState::kStopped)};
+  f.draw();
+  EXPECT_EQ(f.at(-70, 0), 150);
+  EXPECT_EQ(f.at(-30, 0), 0);
+  EXPECT_EQ(f.at(30, 0), 0);
+  EXPECT_EQ(f.at(70, 0), 0);
+}
+
+TEST(HumanSafetyLayer, EveryHumanWhenNoneIsAssessed) {
+  Fixture f({}, 201, 101);
+  f.world.humans = {make_human(1, -3.5, 0.0), make_human(2, 0.0, 0.0, 0.0, HumanState::kUnknown, {1.0, 0.0, 0.0}),
+                    make_human(3, 3.5, 0.0)};
+  f.draw();
+  EXPECT_EQ(f.at(-70, 0), 150);
+  EXPECT_EQ(f.at(0, 0), 150);  // CoHAN's reset draws every human, moving or not
+  EXPECT_EQ(f.at(70, 0), 150);
+
+  Fixture off({{"draw_unassessed", false}}, 201, 101);
+  off.world.humans = f.world.humans;
+  off.draw();
+  EXPECT_EQ(off.written_cells(), 0);
+}
+
+TEST(HumanSafetyLayer, StaticStateWithTwistIsNotDrawn) {
+  Fixture f({}, 201, 101);
+  f.world.humans = {make_human(1, -3.5, 0.0, 0.0, HumanState::kStatic, {0.01, 0.0, 0.0}),
+                    make_human(2, 0.0, 0.0, 0.0, HumanState::kStatic, {0.0, 0.0, -0.001}),
+                    make_human(3, 3.5, 0.0, 0.0, HumanState::kStatic, {2e-5, -2e-5, 5e-5})};
+  f.draw();
+  EXPECT_EQ(f.at(-70, 0), 0);
+  EXPECT_EQ(f.at(0, 0), 0);
+  EXPECT_EQ(f.at(70, 0), 150);  // |vx| + |vy| + |ω| = 9e-5 < 1e-4
+
+  Fixture noisy({{"still_twist", 0.05}}, 201, 101);
+  noisy.world.humans = f.world.humans;
+  noisy.draw();
+  EXPECT_EQ(noisy.at(-70, 0), 150);
+  EXPECT_EQ(noisy.at(0, 0), 150);
+}
+
+TEST(HumanSafetyLayer, BoundsCoverThisAndLastCyclesSquares) {
+  Fixture f;
+  hanav::WorldBounds b = f.bounds();  // no humans
+  EXPECT_TRUE(b.empty());
+
+  f.world.humans = {make_human(1, 0.0, 0.0, 0.0, HumanState::kStatic)};
+  b = f.bounds();
+  EXPECT_LE(b.min_x, -1.5);
+  EXPECT_LE(b.min_y, -1.5);
+  EXPECT_GE(b.max_x, 1.5);
+  EXPECT_GE(b.max_y, 1.5);
+
+  f.world.humans = {make_human(1, 0.5, 0.25, 0.0, HumanState::kStatic)};
+  b = f.bounds();
+  EXPECT_LE(b.min_x, -1.5);  // last cycle's square
+  EXPECT_LE(b.min_y, -1.5);
+  EXPECT_GE(b.max_x, 2.0);  // this cycle's square
+  EXPECT_GE(b.max_y, 1.75);
+
+  f.world.humans[0].state = HumanState::kMoving;  // no longer drawn: its old area is redrawn once
+  b = f.bounds();
+  EXPECT_LE(b.min_x, -1.0);
+  EXPECT_GE(b.max_x, 2.0);
+  EXPECT_TRUE(f.bounds().empty());
+}
+
+TEST(HumanSafetyLayer, HostCyclesClearTheOldAreaOfAHumanWhoMoved) {
+  Fixture f;
+  f.world.humans = {make_human(1, -1.0, 0.0, 0.0, HumanState::kStatic)};
+  f.cycle();
+  EXPECT_EQ(f.at(-20, 0), 150);
+  f.world.humans[0].pose.x = 1.0;
+  f.cycle();
+  EXPECT_EQ(f.at(-20, 0), 0);
+  EXPECT_EQ(f.at(20, 0), 150);
+  EXPECT_EQ(f.at(0, 0), 107);
+  f.world.humans[0].state = HumanState::kMoving;
+  f.cycle();
+  EXPECT_EQ(f.written_cells(), 0);
+}
+
+TEST(HumanSafetyLayer, NonFinitePosesAreSkipped) {
+  Fixture f;
+  f.world.humans = {make_human(1, kNaN, 0.0), make_human(2, 0.0, kNaN),
+                    make_human(3, std::numeric_limits<double>::infinity(), 0.0), make_human(4, 0.5, 0.0)};
+  const hanav::WorldBounds b = f.bounds();
+  EXPECT_TRUE(std::isfinite(b.min_x) && std::isfinite(b.max_x) && std::isfinite(b.min_y) && std::isfinite(b.max_y));
+  EXPECT_NEAR(b.min_x, -1.0, 1e-9);
+  f.draw();
+  EXPECT_EQ(f.at(10, 0), 150);
+  EXPECT_EQ(f.at(-10, 0), 107);
+}
+
+TEST(HumanSafetyLayer, HumanAtOrOffTheMapEdgeWritesOnlyMapCells) {
+  Fixture f;
+  const hanav::GridGeometry& g = f.geometry;
+  const double left = g.origin_x + 0.5 * g.resolution;  // centre of column 0
+  f.world.humans = {make_human(1, left, 0.0)};
+  const hanav::WorldBounds b = f.bounds();
+  EXPECT_GE(b.min_x, g.origin_x);  // clipped to the grid
+  f.draw();
+  EXPECT_EQ(f.master.at(0, 50), 150);
+  EXPECT_NEAR(f.master.at(20, 50), 107, 1);
+  EXPECT_EQ(f.master.cells().size(), 101u * 101u);
+
+  Fixture corner;
+  corner.world.humans = {make_human(1, 3.0, 3.0)};  // 0.475 m beyond both edges
+  corner.draw();
+  EXPECT_GT(corner.master.at(100, 100), 0);
+  EXPECT_GT(corner.written_cells(), 0);
+
+  Fixture far;
+  far.world.humans = {make_human(1, 1e12, -1e12)};
+  EXPECT_TRUE(far.bounds().empty());
+  far.draw();
+  EXPECT_EQ(far.written_cells(), 0);
+}
+
+TEST(HumanSafetyLayer, WritesOnlyInsideTheWindow) {
+  Fixture full;
+  full.world.humans = {make_human(1, 0.0, 0.0)};
+  full.draw();
+  Fixture f;
+  f.world.humans = full.world.humans;
+  const CellBounds window{40, 55, 60, 70};
+  f.draw(window);
+  for (unsigned y = 0; y < f.master.size_y(); ++y) {
+    for (unsigned x = 0; x < f.master.size_x(); ++x) {
+      const bool inside = static_cast<int>(x) >= window.min_x && static_cast<int>(x) < window.max_x &&
+                          static_cast<int>(y) >= window.min_y && static_cast<int>(y) < window.max_y;
+      EXPECT_EQ(f.master.at(x, y), inside ? full.master.at(x, y) : 0) << x << ", " << y;
+    }
+  }
+  f.draw(CellBounds{-20, -20, 500, 0});  // empty after clipping: nothing happens
+  f.draw(CellBounds{});
+}
+
+TEST(HumanSafetyLayer, ZeroRadiusOrAmplitudeDrawsNothing) {
+  for (const auto& [key, value] : {std::pair{"radius", 0.0}, std::pair{"amplitude", 0.0}}) {
+    Fixture f({{key, value}});
+    f.world.humans = {make_human(1, 0.0, 0.0)};
+    EXPECT_TRUE(f.bounds().empty()) << key;
+    f.draw();
+    EXPECT_EQ(f.written_cells(), 0) << key;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,7 @@
+#include "human_visibility_layer.hpp"
+
+namespace hanav::plugins {
+
+ParamSchema HumanVisibilityLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude); }
+
+}  // namespace hanav::plugins

@@ -1,0 +1,144 @@
+// `cohan_modes`: stuck detection (§3.3 A), backoff poses (§3.4) and the three ways out of a backoff.
+#include <gtest/gtest.h>
+
+#include "modes_fixture.hpp"
+
+namespace {
+
+using namespace cohan_modes_test;
+
+// The robot stands still from cycle 0; human 1 stops 1 m ahead at cycle 10. Runs to the backoff
+// and checks every stage on the way.
+void stuck_until_backoff(Scene& s) {
+  s.human_stops_in_front();
+  ASSERT_EQ(s.decision.mode, PlanningMode::kDualBand);
+  ASSERT_EQ(s.predictor(1), "behind");
+  ASSERT_GT(s.run_until(PlanningMode::kVelObs, 40), 0);
+  EXPECT_NEAR(s.world.time, 2.0, 1e-9);  // 2 s without progress
+  EXPECT_EQ(s.state(1), HumanState::kStopped);
+  EXPECT_TRUE(s.banded(1));
+  EXPECT_EQ(s.predictor(1), "velocity");
+  EXPECT_TRUE(s.reason_has("VelObs: stuck 2.0 s behind human 1 at 1.0 m")) << s.decision.reason;
+  for (int k = 0; k < 19; ++k) {
+    s.step();
+    ASSERT_EQ(s.decision.mode, PlanningMode::kVelObs) << "cycle " << s.cycle;
+  }
+  s.step();  // the 20th more stuck cycle
+  ASSERT_EQ(s.decision.mode, PlanningMode::kBackoff) << s.decision.reason;
+  EXPECT_NEAR(s.world.time, 4.0, 1e-9);
+  EXPECT_TRUE(s.decision.banded_humans.empty());
+  EXPECT_TRUE(s.decision.predictors.empty());
+  EXPECT_FALSE(s.decision.goal_reached_reportable);
+  EXPECT_EQ(s.state(1), HumanState::kBlocked);
+}
+
+void expect_pose(const std::optional<hanav::Pose2D>& pose, double x, double y) {
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->x, x, 1e-9);
+  EXPECT_NEAR(pose->y, y, 1e-9);
+  EXPECT_NEAR(pose->theta, 0.0, 1e-12);  // the robot's heading is kept
+}
+
+TEST(CohanModesStuck, VelObsAfterTwoSecondsThenBackoffToTheLeftAfterTwentyCycles) {
+  Scene s;
+  stuck_until_backoff(s);
+  expect_pose(s.decision.goal_override, -0.2, 1.0);
+  EXPECT_TRUE(s.reason_has("Backoff: to (-0.20, 1.00) left, waiting for human 1")) << s.decision.reason;
+  s.world.robot.pose = {-0.1, 0.5, 0.0};  // on its way: the pose was computed once
+  s.steps(5);
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff);
+  expect_pose(s.decision.goal_override, -0.2, 1.0);
+  EXPECT_FALSE(s.decision.goal_reached_reportable);
+}
+
+TEST(CohanModesStuck, WithTheLeftBlockedTheRobotBacksOffToTheRight) {
+  Scene s;
+  s.wall(-0.6, 0.2, 0.8, 1.2);
+  stuck_until_backoff(s);
+  expect_pose(s.decision.goal_override, -0.2, -1.0);
+  EXPECT_TRUE(s.reason_has("right")) << s.decision.reason;
+}
+
+TEST(CohanModesStuck, AnInscribedCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) {
+  for (const bool check : {true, false}) {
+    Scene s({{"backoff_check_footprint", check}});
+    int mx = 0;
+    int my = 0;
+    ASSERT_TRUE(s.map.world_to_map(-0.2, 1.25, mx, my));  // 0.25 m from the left pose
+    s.map.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kInscribed);
+    stuck_until_backoff(s);
+    expect_pose(s.decision.goal_override, -0.2, check ? -1.0 : 1.0);
+  }
+}
+
+TEST(CohanModesStuck, TheCounterIsNotResetWhenTheRobotMovesAgain) {
+  Scene s;
+  s.human_stops_in_front();
+  ASSERT_GT(s.run_until(PlanningMode::kVelObs, 40), 0);
+  s.steps(5);
+  s.world.robot.pose.x = -0.1;  // progress: the stuck condition stops holding
+  s.step();
+  EXPECT_EQ(s.decision.mode, PlanningMode::kVelObs);  // bands stay VelObs (change_mode >= 1)
+  EXPECT_EQ(s.predictor(1), "velocity");
+  EXPECT_TRUE(s.reason_has("stuck detection fired")) << s.decision.reason;
+}
+
+TEST(CohanModesBackoffExit, TheHumanWalkingPastEndsTheBackoffAndResetsTheModes) {
+  Scene s;
+  stuck_until_backoff(s);
+  s.human(1, -1.5, 0.5, -1.0, 0.0);  // now behind the robot, walking on
+  s.step();
+  EXPECT_NE(s.decision.mode, PlanningMode::kBackoff);
+  EXPECT_FALSE(s.decision.goal_override.has_value());
+  EXPECT_TRUE(s.decision.goal_reached_reportable);
+  EXPECT_EQ(s.state(1), HumanState::kMoving);  // BLOCKED -> MOVING: it moves
+  EXPECT_TRUE(s.reason_has("backoff ended: human 1 passed or left")) << s.decision.reason;
+  s.human(2, 2.0, 1.0, -0.5, 0.0);
+  s.step();
+  EXPECT_EQ(s.decision.mode, PlanningMode::kDualBand);  // change counter back to 0
+  EXPECT_EQ(s.predictor(2), "behind");
+}
+
+TEST(CohanModesBackoffExit, ASecondHumanNearerThanTheStuckOneDoesNotEndItButTwoDo) {
+  Scene s;
+  stuck_until_backoff(s);
+  s.human(2, 0.8, 0.5);
+  s.step();
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff);  // still among the 2 nearest candidates
+  s.human(3, 0.7, -0.5);
+  s.step();
+  EXPECT_NE(s.decision.mode, PlanningMode::kBackoff);
+  EXPECT_EQ(s.state(1), HumanState::kStatic);  // BLOCKED -> STATIC: it stands
+}
+
+TEST(CohanModesBackoffExit, TheBackoffTimesOutAfterThirtySeconds) {
+  Scene s;
+  stuck_until_backoff(s);
+  const double start = s.world.time;
+  ASSERT_GT(s.run_while(PlanningMode::kBackoff, 400), 0);
+  EXPECT_NEAR(s.world.time - start, 30.0, 1e-6);
+  EXPECT_FALSE(s.decision.goal_override.has_value());
+  EXPECT_EQ(s.state(1), HumanState::kStatic);
+  EXPECT_TRUE(s.reason_has("backoff ended: timeout (30 s)")) << s.decision.reason;
+}
+
+TEST(CohanModesBackoffExit, ANewGoalEndsTheBackoffButASmallJitterDoesNot) {
+  Scene s;
+  stuck_until_backoff(s);
+  s.world.goal->x += 0.005;
+  s.step();
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff);
+  s.world.goal = hanav::Pose2D{3.0, 3.0, 1.0};
+  s.step();
+  EXPECT_NE(s.decision.mode, PlanningMode::kBackoff);
+  EXPECT_FALSE(s.decision.goal_override.has_value());
+  EXPECT_TRUE(s.decision.goal_reached_reportable);
+  EXPECT_TRUE(s.reason_has("backoff ended: new goal")) << s.decision.reason;
+  Scene t;  // a cancelled goal also ends it
+  stuck_until_backoff(t);
+  t.world.goal.reset();
+  t.step();
+  EXPECT_NE(t.decision.mode, PlanningMode::kBackoff);
+}
+
+}  // namespace
