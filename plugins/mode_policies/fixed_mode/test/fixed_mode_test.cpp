@@ -85,7 +85,8 @@ TEST(FixedMode, BackoffIsRefusedWithAClearMessage) {
   Fixture f({{"mode", std::string("Backoff")}});
   ASSERT_FALSE(f.status);
   EXPECT_NE(f.status.message().find("Backoff is not a fixed mode"), std::string::npos) << f.status.message();
-  const hanav::ParamSpec* mode = FixedModePolicy::schema().find("mode");
+  const hanav::ParamSchema schema = FixedModePolicy::schema();  // find() points into it: keep it alive
+  const hanav::ParamSpec* mode = schema.find("mode");
   ASSERT_NE(mode, nullptr);
   EXPECT_EQ(mode->choices, (std::vector<std::string>{"SingleBand", "DualBand", "VelObs"}));
 }
