@@ -1,7 +1,9 @@
 # Narrow corridor (CoHAN paper, IROS 2021: §IV-B, Figs. 5-6, Table I): a corridor only one agent can
-# use at a time. The human enters from the far end while the robot is inside and does not give way
-# (`conflict_aware` with attitude non_stop), so the robot has to back off out of the corridor, step
-# aside, let the human pass, and then go on (the paper's Backoff-recovery; TPF failed here).
+# use at a time. The human enters from the far end while the robot is inside and, as InHuS's human
+# does, walks up to the robot and waits (`conflict_aware`, cooperative, no stepping aside), then
+# follows it as it backs off: the robot has to back off out of the corridor, step aside, let the
+# human pass, and then go on (the paper's Backoff-recovery; TPF failed here).
+# narrow_corridor_non_stop.yaml is the harder variant with a human who never stops.
 #
 # Geometry: two 5 m x 6 m and 6 m x 6 m rooms joined by a corridor 9 m long (x 5..14) and 1.1 m wide
 # (y 2.45..3.55), the rest of the middle filled by two blocks. 1.1 m holds the robot (0.68 m) or the
@@ -21,7 +23,7 @@ world:
       - {center: [9.5, 4.775], size: [9.0, 2.45]}   # above the corridor: y 3.55 .. 6
 
 robot:
-  profile: pr2_diff
+  profile: pr2                  # holonomic, as CoHAN's PR2 (Table I: the same for every pipeline)
   start: [2.0, 3.0, 0.0]
   goal: [18.0, 3.0, 0.0]
 
@@ -31,7 +33,7 @@ humans:
     start: [17.0, 3.0, 3.14159]
     goal: [1.0, 3.0, 3.14159]
     speed: 1.0
-    params: {attitude: non_stop}
+    params: {attitude: cooperative}
 
 run:
   pipeline: ../pipelines/teb_baseline.yaml

@@ -20,7 +20,7 @@ world:
       - {center: [6.5, 6.425], size: [2.0, 3.15]}   # y 4.85 .. 8
 
 robot:
-  profile: pr2_diff
+  profile: pr2                  # holonomic, as CoHAN's PR2 (Table I: the same for every pipeline)
   start: [2.0, 4.0, 0.0]
   goal: [11.0, 4.0, 0.0]
 

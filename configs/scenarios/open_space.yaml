@@ -17,7 +17,7 @@ world:
     resolution: 0.05
 
 robot:
-  profile: pr2_diff
+  profile: pr2                  # holonomic, as CoHAN's PR2 (Table I: the same for every pipeline)
   start: [3.0, 6.0, 0.0]
   goal: [12.0, 6.0, 0.0]
 

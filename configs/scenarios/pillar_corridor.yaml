@@ -23,7 +23,7 @@ world:
       - {center: [17.0, 0.45], radius: 0.45}
 
 robot:
-  profile: pr2_diff
+  profile: pr2                  # holonomic, as CoHAN's PR2 (Table I: the same for every pipeline)
   start: [1.5, 1.2, 0.0]
   goal: [20.5, 1.2, 0.0]
 

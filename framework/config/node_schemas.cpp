@@ -43,7 +43,7 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::real("force_reinit_new_goal_angular", 0.78).unit("rad").range(0.0, 7.0).doc("re-initialise beyond this goal turn"),
       ParamSpec::real("max_global_plan_lookahead_dist", 3.0).unit("m").range(0.1, 1000.0).doc("local goal distance along the path"),
       ParamSpec::real("xy_goal_tolerance", 0.2).unit("m").range(0.0, 10.0).doc("goal reached within this distance"),
-      ParamSpec::real("yaw_goal_tolerance", 0.2).unit("rad").range(0.0, 7.0).doc("goal reached within this heading error"),
+      ParamSpec::real("yaw_goal_tolerance", 0.1).unit("rad").range(0.0, 7.0).doc("goal reached within this heading error (CoHAN cfg 0.1; metrics.md success)"),
       ParamSpec::integer("feasibility_check_poses", 5).range(0, 1000).doc("first poses checked on the costmap"),
       ParamSpec::integer("control_look_ahead_poses", 1).range(1, 100).doc("poses used to compute the command"),
       ParamSpec::real("global_plan_viapoint_sep", -0.1).unit("m").range(-1.0, 100.0)

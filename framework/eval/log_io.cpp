@@ -54,11 +54,19 @@ std::string humans_csv(const sim::EpisodeLog& log) {
 
 std::string events_csv(const sim::EpisodeLog& log) {
   std::vector<EventRow> rows;
+  std::size_t cycle = 0;  // the cycle that chose the step's mode: the last one at or before it
   for (std::size_t k = 0; k < log.steps.size(); ++k) {
     const sim::StepSample& s = log.steps[k];
+    while (cycle + 1 < log.cycles.size() && log.cycles[cycle + 1].t <= s.t + 1e-9) ++cycle;
     if (k > 0 && log.steps[k - 1].mode == s.mode) continue;
     const std::string from = k == 0 ? "start" : to_string(log.steps[k - 1].mode);
-    rows.push_back({s.t, 0, fmt::format("{},mode,,{} -> {}", num(s.t), from, to_string(s.mode))});
+    std::string detail = fmt::format("{} -> {}", from, to_string(s.mode));
+    if (cycle < log.cycles.size() && log.cycles[cycle].t <= s.t + 1e-9) {
+      const sim::CycleSample& c = log.cycles[cycle];
+      if (!c.banded.empty()) detail += " [bands: " + c.banded + "]";
+      if (!c.reason.empty()) detail += ": " + c.reason;
+    }
+    rows.push_back({s.t, 0, fmt::format("{},mode,,{}", num(s.t), csv_field(detail))});
   }
   for (const sim::ContactEvent& c : log.contacts) {
     const std::string what = c.object == 0 ? std::string("obstacle") : fmt::format("human {}", c.object);
@@ -82,10 +90,10 @@ std::string events_csv(const sim::EpisodeLog& log) {
 }
 
 std::string timing_csv(const sim::EpisodeLog& log) {
-  std::string out = "t,cycle_ms,solver_iterations,status,mode\n";
+  std::string out = "t,cycle_ms,solver_iterations,status,mode,banded,reason\n";
   for (const sim::CycleSample& c : log.cycles) {
-    out += fmt::format("{},{},{},{},{}\n", num(c.t), num(c.cycle_ms), c.solver_iterations, to_string(c.status),
-                       to_string(c.mode));
+    out += fmt::format("{},{},{},{},{},{},{}\n", num(c.t), num(c.cycle_ms), c.solver_iterations, to_string(c.status),
+                       to_string(c.mode), csv_field(c.banded), csv_field(c.reason));
   }
   return out;
 }

@@ -4,8 +4,10 @@
 //   steps.csv   t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode   (robot; velocities body frame)
 //   humans.csv  t,id,x,y,vx,vy,theta,radius                            (present humans; map frame)
 //   events.csv  t,event,object,detail   event = mode | contact | human_goal | end, in time order
-//               (at equal times in that order); object = human id, 0 for a map obstacle
-//   timing.csv  t,cycle_ms,solver_iterations,status,mode                 (one row per planning cycle)
+//               (at equal times in that order); object = human id, 0 for a map obstacle; a mode
+//               change's detail: "From -> To [bands: ids]: the policy's reason"
+//   timing.csv  t,cycle_ms,solver_iterations,status,mode,banded,reason   (one row per planning cycle;
+//               banded: the ids planned jointly, space-separated; reason: the mode policy's line)
 //   plans.csv   t,band,knot,x,y,theta,knot_t   every cycle's plans: band 0 is the robot's band, any
 //               other value the id of a human with a band; knot_t is s after the cycle's time t
 // All but timing.csv hold only simulated quantities, printed with a fixed number of decimals, so the

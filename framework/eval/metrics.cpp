@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <span>
 
+#include "framework/eval/text.hpp"
 #include "hanav/sdk/social.hpp"
 
 namespace hanav::framework::eval {
@@ -242,6 +243,22 @@ std::vector<std::pair<std::string, double>> numeric_metrics(const EpisodeMetrics
 const std::vector<std::string>& numeric_metric_names() {
   static const std::vector<std::string> names(kNumericNames.begin(), kNumericNames.end());
   return names;
+}
+
+std::string mode_time_totals(const std::vector<ModeSegment>& segments) {
+  std::vector<std::pair<PlanningMode, double>> totals;
+  for (const ModeSegment& s : segments) {
+    auto it = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == s.mode; });
+    if (it == totals.end()) {
+      totals.emplace_back(s.mode, 0.0);
+      it = totals.end() - 1;
+    }
+    it->second += s.duration;
+  }
+  std::string out;
+  for (const auto& [mode, seconds] : totals)
+    out += fmt::format("{}{} {} s", out.empty() ? "" : ", ", to_string(mode), fixed(seconds, 1));
+  return out.empty() ? "–" : out;
 }
 
 }  // namespace hanav::framework::eval

@@ -43,6 +43,10 @@ struct ModeSegment {
   double duration = 0.0;  // s
 };
 
+// Which modes a run visited and for how long in all: "DualBand 12.3 s, VelObs 2.0 s" in the order
+// of first visit ("–" for no segments).
+std::string mode_time_totals(const std::vector<ModeSegment>& segments);
+
 // One human that reached its goal both with and without the robot.
 struct HumanDelay {
   int id = 0;

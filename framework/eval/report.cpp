@@ -75,6 +75,8 @@ void run_section(std::string& html, const ReportRun& run) {
     modes += fmt::format("{}{} {}–{} s", modes.empty() ? "" : ", ", to_string(s.mode), fixed(s.start, 2),
                          fixed(s.start + s.duration, 2));
   }
+  html += fmt::format("<tr><td class=\"name\">time in modes</td><td class=\"name\">{}</td></tr>\n",
+                      escape_xml(mode_time_totals(m.modes)));
   html +=
       fmt::format("<tr><td class=\"name\">modes</td><td class=\"name\">{}</td></tr>\n", modes.empty() ? "–" : modes);
   for (const HumanDelay& d : m.human_delays) {

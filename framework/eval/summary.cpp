@@ -240,6 +240,7 @@ std::string episode_metrics_text(const EpisodeMetrics& m) {
     modes += fmt::format("{}{} at {} s for {} s", modes.empty() ? "" : ", ", to_string(s.mode), v(s.start, 2),
                          v(s.duration, 2));
   }
+  out += fmt::format("time_in_modes      {}\n", mode_time_totals(m.modes));
   out += fmt::format("modes              {}\n", modes.empty() ? "(no steps)" : modes);
   out += fmt::format("cycle_ms           median {}, p95 {}, p99 {}, max {}\n", v(m.cycle_ms.median, 2),
                      v(m.cycle_ms.p95, 2), v(m.cycle_ms.p99, 2), v(m.cycle_ms.max, 2));

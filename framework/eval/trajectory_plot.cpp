@@ -87,6 +87,40 @@ std::string plan_snapshots(const sim::EpisodeLog& log, const Frame& f, double t0
   return out;
 }
 
+// The robot's path coloured by the planning mode of each step (mode_colour, as timeseries.svg), and
+// at every mode change a label with the new mode and the humans banded in that cycle ("DualBand H1 H2").
+std::string mode_path(const sim::EpisodeLog& log, const Frame& f) {
+  std::string out, labels, points;
+  std::size_t cycle = 0;
+  for (std::size_t k = 0; k < log.steps.size(); ++k) {
+    const sim::StepSample& s = log.steps[k];
+    while (cycle + 1 < log.cycles.size() && log.cycles[cycle + 1].t <= s.t + 1e-9) ++cycle;
+    const std::string point = fmt::format("{:.1f},{:.1f} ", f.sx(s.robot.x), f.sy(s.robot.y));
+    if (k > 0 && log.steps[k - 1].mode == s.mode) {
+      points += point;
+      continue;
+    }
+    if (!points.empty()) {
+      out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"3\" stroke-opacity=\"0.7\" points=\"{}\"/>\n",
+                         mode_colour(log.steps[k - 1].mode), points + point);
+    }
+    points = point;
+    std::string banded;
+    if (cycle < log.cycles.size() && log.cycles[cycle].t <= s.t + 1e-9) {
+      for (const char c : log.cycles[cycle].banded) banded += c == ' ' ? std::string(" H") : std::string(1, c);
+      if (!banded.empty()) banded = " H" + banded;
+    }
+    labels += fmt::format(
+        "<text class=\"mode-change\" x=\"{:.1f}\" y=\"{:.1f}\" {} font-size=\"10\" fill=\"{}\">{}{}<title>{:.1f} s</title></text>\n",
+        f.sx(s.robot.x) + 4, f.sy(s.robot.y) + 14, kFont, mode_colour(s.mode), to_string(s.mode), banded, s.t);
+  }
+  if (!points.empty()) {
+    out += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"3\" stroke-opacity=\"0.7\" points=\"{}\"/>\n",
+                       mode_colour(log.steps.back().mode), points);
+  }
+  return out + labels;
+}
+
 void draw_legend(std::string& svg, const Frame& f, double t0, double t1) {
   const double top = kTitleHeight + (f.max_y - f.min_y) * f.scale + 12.0;
   constexpr int kCells = 30;
@@ -148,11 +182,7 @@ std::string trajectory_svg(const sim::EpisodeLog& log, const Costmap& map) {
   const double t0 = log.steps.empty() ? 0.0 : log.steps.front().t;
   double t1 = log.steps.empty() ? 1.0 : log.steps.back().t;
   if (!(t1 > t0)) t1 = t0 + 1.0;
-  std::string path;
-  for (const sim::StepSample& s : log.steps) path += fmt::format("{:.1f},{:.1f} ", f.sx(s.robot.x), f.sy(s.robot.y));
-  if (!path.empty()) {
-    svg += fmt::format("<polyline fill=\"none\" stroke=\"#888\" stroke-width=\"1\" points=\"{}\"/>\n", path);
-  }
+  svg += mode_path(log, f);
 
   const std::size_t stride =
       log.sim_dt > 0.0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kSamplePeriod / log.sim_dt)))

@@ -44,7 +44,7 @@ struct BandPlannerSettings {
   double force_reinit_new_goal_angular = 0.78;
   double max_global_plan_lookahead_dist = 3.0;
   double xy_goal_tolerance = 0.2;
-  double yaw_goal_tolerance = 0.2;
+  double yaw_goal_tolerance = 0.1;  // CoHAN cfg (mission_spec.md §1.8), metrics.md success
   int feasibility_check_poses = 5;
   int control_look_ahead_poses = 1;
   double solve_budget_ms = 50.0;

@@ -155,6 +155,9 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           log.reference_length = runner->global_path_length();
         }
         sim::CycleSample sample_cycle{t, cycle.cycle_ms, cycle.solver_iterations, cycle.status.code(), cycle.mode};
+        for (const int id : runner->mode_decision().banded_humans)
+          sample_cycle.banded += (sample_cycle.banded.empty() ? "" : " ") + std::to_string(id);
+        sample_cycle.reason = runner->mode_decision().reason;
         sample_cycle.plan_begin = static_cast<std::uint32_t>(log.plan_knots.size());
         for (const TimedPose& p : runner->trajectory()) log.plan_knots.push_back({0, p.pose.x, p.pose.y, p.pose.theta, p.t});
         for (const HumanPrediction& h : runner->human_trajectories())

@@ -61,6 +61,8 @@ struct CycleSample {
   int solver_iterations = 0;
   StatusCode status = StatusCode::kOk;
   PlanningMode mode = PlanningMode::kSingleBand;
+  std::string banded{};           // the humans planned jointly this cycle, ids separated by spaces
+  std::string reason{};           // the mode policy's one line (empty without a policy)
   std::uint32_t plan_begin = 0;   // plan_knots[plan_begin, plan_begin + plan_count): the cycle's plans
   std::uint32_t plan_count = 0;
 };

@@ -52,7 +52,9 @@ sim::EpisodeLog sample_log() {
   log.contacts = {{2.0, 7}};
   log.human_outcomes = {{7, true, 0.0, 3.5}};
   log.cycles = {{0.0, 12.345, 8, hanav::StatusCode::kOk, PlanningMode::kSingleBand},
-                {0.1, 7.5, 6, hanav::StatusCode::kNoSolution, PlanningMode::kSingleBand}};
+                {0.1, 7.5, 6, hanav::StatusCode::kNoSolution, PlanningMode::kSingleBand},
+                {1.0, 9.0, 5, hanav::StatusCode::kOk, PlanningMode::kDualBand, "7", "human 7 moving, visible, 2.0 m"},
+                {3.0, 4.0, 5, hanav::StatusCode::kOk, PlanningMode::kBackoff, "", "stuck beside human 7, backing off"}};
   log.end = sim::EpisodeEnd::kTimeout;
   log.end_time = 4.0;
   log.end_reason = "timeout after 4 s, \"stuck\"";
@@ -122,13 +124,16 @@ TEST(EvalLogIo, CsvFilesHaveFixedFormattingAndNoWallClockNumbers) {
   EXPECT_EQ(ev::events_csv(log),
             "t,event,object,detail\n"
             "0.000000,mode,,start -> SingleBand\n"
-            "1.000000,mode,,SingleBand -> DualBand\n"
+            "1.000000,mode,,\"SingleBand -> DualBand [bands: 7]: human 7 moving, visible, 2.0 m\"\n"
             "2.000000,contact,7,human 7\n"
-            "3.000000,mode,,DualBand -> Backoff\n"
+            "3.000000,mode,,\"DualBand -> Backoff: stuck beside human 7, backing off\"\n"
             "3.500000,human_goal,7,reached its goal\n"
             "4.000000,end,,\"timeout: timeout after 4 s, \"\"stuck\"\"\"\n");
   const std::string timing = ev::timing_csv(log);
-  EXPECT_NE(timing.find("0.000000,12.345000,8,ok,SingleBand\n"), std::string::npos) << timing;
+  EXPECT_EQ(timing.rfind("t,cycle_ms,solver_iterations,status,mode,banded,reason\n", 0), 0U) << timing;
+  EXPECT_NE(timing.find("0.000000,12.345000,8,ok,SingleBand,,\n"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("1.000000,9.000000,5,ok,DualBand,7,\"human 7 moving, visible, 2.0 m\"\n"), std::string::npos)
+      << timing;
   EXPECT_NE(timing.find("no_solution"), std::string::npos);
   for (const std::string* user_file : {&steps, &humans}) EXPECT_EQ(user_file->find("12.345"), std::string::npos);
 }

@@ -91,10 +91,12 @@ ParamSchema ConflictAwareModel::schema() {
             .unit("s")
             .range(0.0, 1000.0)
             .doc("the robot is remembered this long after it was last seen (InHuS 1.5)"));
+  s.add(ParamSpec::boolean("step_aside", false)
+            .doc("cooperative: steps aside for a still blocker after `yield_after` (ours; InHuS only waits)"));
   s.add(ParamSpec::real("yield_after", 5.0)
             .unit("s")
             .range(0.0, 1e6)
-            .doc("cooperative: steps aside when it and a still blocker have both waited this long"));
+            .doc("with step_aside: steps aside when it and a still blocker have both waited this long"));
   s.add(ParamSpec::real("still_speed", 0.05)
             .unit("m/s")
             .range(0.0, 10.0)
@@ -157,6 +159,7 @@ Status ConflictAwareModel::configure(const Params& params, PluginHost& /*host*/)
   vision_range_ = params.real("vision_range");
   forget_after_ = params.real("forget_after");
   yield_after_ = params.real("yield_after");
+  step_aside_ = params.boolean("step_aside");
   still_speed_ = params.real("still_speed");
   step_aside_clearance_ = params.real("step_aside_clearance");
   look_distance_ = params.real("look_distance");

@@ -24,8 +24,8 @@
 //   BLOCKED   within approach_dist + approach_tolerance: stand (facing the blocker) until the path
 //             is clear (-> IDLE) or the blocker moved more than `resume_distance` away (-> APPROACH).
 // Attitudes (`attitude`):
-//   cooperative  as above; and when the blocker has stood still for `yield_after` s as well, the
-//                human steps aside (to its right, else its left, if the spot is free of walls) far
+//   cooperative  as above (InHuS: it waits); with `step_aside` (ours, off by default), when the
+//                blocker has stood still for `yield_after` s as well, the human steps aside (to its right, else its left, if the spot is free of walls) far
 //                enough to leave the blocker's way, and waits there until its path is clear;
 //   non_stop     no conflict manager and no repulsion by the robot: walks its path through it
 //                (the robot must get out of the way); other humans still repel;
@@ -116,6 +116,7 @@ class ConflictAwareModel final : public HumanModel {
   double vision_range_ = 10.0;
   double forget_after_ = 1.5;
   double yield_after_ = 5.0;
+  bool step_aside_ = false;
   double still_speed_ = 0.05;
   double step_aside_clearance_ = 0.1;
   double look_distance_ = 2.0;

@@ -96,7 +96,7 @@ ConflictAwareModel::Motion ConflictAwareModel::manage_conflict(const HumanWorldV
   } else {
     still_since_ = -1.0;
   }
-  if (!stepping_aside_ && still_since_ >= 0.0 && world.time - still_since_ + 1e-9 >= yield_after_) {
+  if (step_aside_ && !stepping_aside_ && still_since_ >= 0.0 && world.time - still_since_ + 1e-9 >= yield_after_) {
     stepping_aside_ = choose_aside(world, self, blocker);
   }
   if (stepping_aside_) {

@@ -118,7 +118,7 @@ struct CorridorScene {
 };
 
 TEST(ConflictAwareModel, CooperativeApproachesWaitsAndProceedsWhenTheRobotLeaves) {
-  CorridorScene scene({{"yield_after", 1e6}});
+  CorridorScene scene({});  // the default, as InHuS: waits, never steps aside
   bool approached = false;
   double blocked_at = -1.0;
   double max_sideways = 0.0;
@@ -149,7 +149,7 @@ TEST(ConflictAwareModel, CooperativeApproachesWaitsAndProceedsWhenTheRobotLeaves
 }
 
 TEST(ConflictAwareModel, CooperativeStepsAsideWhenTheRobotWaitsToo) {
-  CorridorScene scene({});  // yield_after 5 s
+  CorridorScene scene({{"step_aside", true}});  // yield_after 5 s
   double blocked_at = -1.0;
   double aside_at = -1.0;
   double min_y_aside = 1e9;
@@ -273,12 +273,13 @@ TEST(ConflictAwareModel, FollowsThePlannedPathAroundAWall) {
   EXPECT_LT(straight.tracks[0].pose.x, 5.0 - 0.3) << "held off the wall";
 }
 
-TEST(ConflictAwareModel, TwoCooperativeHumansHeadOnInACorridorGetPast) {
+TEST(ConflictAwareModel, TwoCooperativeHumansWhoStepAsideHeadOnInACorridorGetPast) {
   GridPlanner planner;
   HumanSim sim(corridor_with_alcove());
   sim.planner = &planner;
-  auto& a = sim.add<ConflictAwareModel>(walker(1, {2.0, 2.0, 0.0}, {18.0, 2.0}, 1.1));
-  auto& b = sim.add<ConflictAwareModel>(walker(2, {18.0, 2.0, std::numbers::pi}, {2.0, 2.0}, 1.1));
+  auto& a = sim.add<ConflictAwareModel>(walker(1, {2.0, 2.0, 0.0}, {18.0, 2.0}, 1.1), {{"step_aside", true}});
+  auto& b =
+      sim.add<ConflictAwareModel>(walker(2, {18.0, 2.0, std::numbers::pi}, {2.0, 2.0}, 1.1), {{"step_aside", true}});
   double min_gap = 1e9;
   bool both_blocked = false;
   sim.on_step = [&](HumanSim& s) {
@@ -294,7 +295,7 @@ TEST(ConflictAwareModel, TwoCooperativeHumansHeadOnInACorridorGetPast) {
 
 TEST(ConflictAwareModel, SameSeedSameTrajectory) {
   const auto run = [](std::uint64_t seed) {
-    CorridorScene scene({{"fluctuation", 0.3}, {"yield_after", 3.0}}, seed);
+    CorridorScene scene({{"fluctuation", 0.3}, {"step_aside", true}, {"yield_after", 3.0}}, seed);
     std::vector<double> xs;
     scene.sim.on_step = [&](HumanSim& s) {
       xs.push_back(s.tracks[0].pose.x);

@@ -78,6 +78,20 @@ TEST(KinematicsDiffDriveTerm, SidewaysStepViolatesTheArcCondition) {
   EXPECT_NEAR(light.at({0, 0, 0, 0.3}, {0, -1, 0, 0}).residuals[0], 2.0, 1e-12);  // |·|: the same to the right
 }
 
+TEST(KinematicsDiffDriveTerm, AHolonomicRobotUsesTheHolonomicWeight) {
+  hanav::testing::FakeHost host;
+  host.robot_limits.max_vel_y = 0.7;  // CoHAN's PR2
+  KinematicsDiffDriveTerm term;
+  ASSERT_TRUE(term.configure(hanav::testing::params_from_schema(KinematicsDiffDriveTerm::schema()), host));
+  const TermWindow w{.robot = {{0, 0, 0, 0.3}, {0, 1, 0, 0}}};
+  EXPECT_NEAR(evaluate(term, w.input(), false).residuals[0], std::sqrt(1.0) * 2.0, 1e-12)
+      << "weight_nh_holonomic 1.0 (CoHAN PR2), not weight_nh 1000";
+  KinematicsDiffDriveTerm custom;
+  ASSERT_TRUE(custom.configure(
+      hanav::testing::params_from_schema(KinematicsDiffDriveTerm::schema(), {{"weight_nh_holonomic", 4.0}}), host));
+  EXPECT_NEAR(evaluate(custom, w.input(), false).residuals[0], 2.0 * 2.0, 1e-12);
+}
+
 TEST(KinematicsDiffDriveTerm, BackwardMotionIsPenalised) {
   const Fixture f({{"weight_forward_drive", 4.0}});
   const auto e = f.at({0, 0, 0, 0.3}, {-0.5, 0, 0, 0}, true);
