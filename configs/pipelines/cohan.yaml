@@ -60,6 +60,8 @@ nodes:
       inner_iterations: 5
       outer_iterations: 4
       penalty_epsilon: 0.1
+      # Backoff poses lie behind the robot: a band to them starts reversing instead of turning round.
+      allow_init_with_backwards_motion: true
       # the bands are the mode policy's (human_bands applies only without one)
     solver: {plugin: lm}
     terms:
@@ -67,10 +69,17 @@ nodes:
       - {plugin: velocity}
       - {plugin: acceleration}
       - {plugin: acceleration_start}
-      - {plugin: kinematics_diff_drive}
+      - {plugin: kinematics_diff_drive, modes: [SingleBand, DualBand, VelObs]}
+      # Backoff: "the robot moves back slowly without showing its back" (the paper, §III-C): backward
+      # motion is not penalised and a holonomic robot may move sideways without turning (a diff-drive
+      # one keeps weight_nh), so the robot backs to its backoff pose instead of turning round.
+      - {plugin: kinematics_diff_drive, modes: [Backoff], params: {weight_forward_drive: 0.0, weight_nh_holonomic: 0.0}}
       - {plugin: time_optimal}
       - {plugin: obstacle, adaptive_weight: true, params: {min_obstacle_dist: 0.1}}
-      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.6}}   # humans without a band
+      # Humans without a band; not while backing off: CoHAN drops every human from the plan in
+      # Backoff (no bands, humans filtered out of the laser; mission_spec.md §3.3 B7, §5), so the
+      # robot goes to its backoff pose and waits there instead of fleeing the human it lets pass.
+      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.6}, modes: [SingleBand, DualBand, VelObs]}
       # the human bands (HATEB human edges)
       - {plugin: human_velocity}
       - {plugin: human_acceleration}

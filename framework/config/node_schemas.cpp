@@ -34,6 +34,8 @@ const ParamSchema& band_planner_node_schema() {
       ParamSpec::integer("min_samples", 3).range(3, 1000).doc("minimum poses of a band"),
       ParamSpec::integer("max_samples", 500).range(3, 10000).doc("maximum poses of a band"),
       ParamSpec::real("init_skip_distance", 0.4).unit("m").range(0.0, 10.0).doc("skip path points closer than this"),
+      ParamSpec::boolean("allow_init_with_backwards_motion", false)
+          .doc("a new band to a goal behind the robot faces back along the path (TEB; default false)"),
       ParamSpec::integer("inner_iterations", 5).range(1, 1000).doc("solver iterations per outer iteration"),
       ParamSpec::integer("outer_iterations", 4).range(1, 100).doc("resize-and-rebuild iterations"),
       ParamSpec::real("penalty_epsilon", 0.1).range(0.0, 10.0).doc("safety margin of penalty functions"),

@@ -9,6 +9,7 @@
 
 #include "framework/config/param_validation.hpp"
 #include "framework/config/robot_profile.hpp"
+#include "hanav/world.hpp"
 #include "hanav/solver.hpp"
 
 namespace hanav::framework {
@@ -362,8 +363,8 @@ class PipelineValidator {
     for (std::size_t i = 0; i < terms.size(); ++i) {
       const std::string k = fmt::format("{}.terms.{}", key, i);
       const YAML::Node t = terms[i];
-      if (!check_keys(t, {{"plugin", true}, {"weight"}, {"enabled"}, {"role"}, {"adaptive_weight"}, {"params"}}, k,
-                      "a term", ctx_)) {
+      if (!check_keys(t, {{"plugin", true}, {"weight"}, {"enabled"}, {"role"}, {"adaptive_weight"}, {"modes"}, {"params"}},
+                      k, "a term", ctx_)) {
         continue;
       }
       TermUse use;
@@ -383,6 +384,7 @@ class PipelineValidator {
         if (a.IsScalar() && (a.Scalar() == "true" || a.Scalar() == "false")) use.adaptive_weight = a.Scalar() == "true";
         else ctx_.error(a, k + ".adaptive_weight", "adaptive_weight must be true or false");
       }
+      if (const auto m = t["modes"]) parse_term_modes(m, k + ".modes", use);
       if (const auto r = t["role"]) {
         if (r.IsScalar() && r.Scalar() == "penalty") use.role = TermRole::kPenalty;
         else if (r.IsScalar() && r.Scalar() == "constraint") use.role = TermRole::kConstraint;
@@ -391,6 +393,26 @@ class PipelineValidator {
       if (parse_plugin_params(t, k, PluginKind::kTerm, use)) node.terms.push_back(std::move(use));
     }
     check_solver_capabilities(n, key, node);
+  }
+
+  // `modes: [SingleBand, DualBand, VelObs, Backoff]`: the planning modes in which the term is used.
+  void parse_term_modes(const YAML::Node& m, const std::string& key, TermUse& use) {
+    if (!m.IsSequence() || m.size() == 0) {
+      ctx_.error(m, key, "modes must be a non-empty list of SingleBand, DualBand, VelObs, Backoff");
+      return;
+    }
+    use.modes.fill(false);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const YAML::Node v = m[i];
+      PlanningMode mode = PlanningMode::kSingleBand;
+      if (v.IsScalar() && planning_mode_from_string(v.Scalar(), mode)) {
+        use.modes[static_cast<std::size_t>(mode)] = true;
+      } else {
+        ctx_.error(v, fmt::format("{}.{}", key, i),
+                   fmt::format("unknown planning mode '{}' (SingleBand, DualBand, VelObs, Backoff)",
+                               v.IsScalar() ? v.Scalar() : std::string("?")));
+      }
+    }
   }
 
   // A solver must be able to do what the terms ask of it (constraints), checked on an instance.

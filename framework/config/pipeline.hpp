@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +38,7 @@ struct TermUse : PluginUse {
   bool enabled = true;
   TermRole role = TermRole::kPenalty;
   bool adaptive_weight = false;  // weight grows by weight_adapt_factor per outer iteration (TEB obstacles)
+  std::array<bool, 4> modes{true, true, true, true};  // in which PlanningMode the term is used (`modes:`)
 };
 
 struct NodeSpec {

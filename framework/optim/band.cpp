@@ -1,6 +1,7 @@
 #include "framework/optim/band.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace hanav::framework::optim {
 
@@ -18,10 +19,15 @@ void init_band_from_path(const Path& path, const BandInitOptions& options, Band&
   const Pose2D& start = path.front();
   const Pose2D& goal = path.back();
   band.push_back({start.x, start.y, start.theta, options.dt_ref});
+  // TEB initTrajectoryToGoal (mission_spec.md §1.3): with allow_init_with_backwards_motion, a goal
+  // behind the start gives intermediate poses facing back along the path (the robot reverses).
+  const bool backwards = options.backwards &&
+                         (goal.x - start.x) * std::cos(start.theta) + (goal.y - start.y) * std::sin(start.theta) < 0.0;
   for (std::size_t i = 1; i + 1 < path.size(); ++i) {
     const Knot& last = band.back();
     if (planar_norm(path[i].x - last.x, path[i].y - last.y) < options.skip_distance) continue;
-    const double yaw = std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
+    double yaw = std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
+    if (backwards) yaw = normalize_angle(yaw + std::numbers::pi);
     band.push_back({path[i].x, path[i].y, yaw, options.dt_ref});
   }
   // Too close to the goal to keep the last intermediate pose apart from it: drop it.

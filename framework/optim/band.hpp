@@ -15,6 +15,7 @@ struct BandInitOptions {
   double dt_ref = 0.3;              // s, time step given to every new segment
   double skip_distance = 0.4;       // m, path points closer than this to the last kept one are skipped
   int min_samples = 3;
+  bool backwards = false;           // TEB allow_init_with_backwards_motion: goal behind the start → yaw + π
 };
 
 // HATEB initTEBtoGoal (mission_spec.md §1.3): first path pose with its own yaw; intermediate points

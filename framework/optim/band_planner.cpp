@@ -29,6 +29,7 @@ BandPlannerSettings BandPlannerSettings::from(const Params& p) {
   s.min_samples = static_cast<int>(p.integer("min_samples"));
   s.max_samples = static_cast<int>(p.integer("max_samples"));
   s.init_skip_distance = p.real("init_skip_distance");
+  s.allow_init_with_backwards_motion = p.boolean("allow_init_with_backwards_motion");
   s.inner_iterations = static_cast<int>(p.integer("inner_iterations"));
   s.outer_iterations = static_cast<int>(p.integer("outer_iterations"));
   s.penalty_epsilon = p.real("penalty_epsilon");
@@ -248,6 +249,7 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   cycle.mode = request.mode;
   bound_.clear();
   for (PlannerTerm& t : terms_) {
+    if (!t.modes[static_cast<std::size_t>(request.mode)]) continue;  // not used in this mode (`modes:`)
     Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
     if (!s) return Status(s.code(), fmt::format("term '{}': {}", t.name, s.message()));
     const TermSignature sig = t.term->signature();
@@ -266,7 +268,7 @@ PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptio
   PlanResult result;
   band_.clear();
   local_path(request, local_);
-  init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
+  init_band_from_path(local_, init_options(), band_);
   auto_resize(band_, {settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples});
   update_human_bands(request);
   if (Status s = build_problem(request, 1.0); !s) return fail(std::move(result), std::move(s));
@@ -323,7 +325,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     return fail(std::move(result), Status::invalid("band planner: the goal equals the start"));
   }
   if (!warm_start(request.robot.pose, local_goal)) {
-    init_band_from_path(local_, {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples}, band_);
+    init_band_from_path(local_, init_options(), band_);
   }
   update_human_bands(request);
   const ResizeOptions resize{settings_.dt_ref, settings_.dt_hysteresis, settings_.min_samples, settings_.max_samples};

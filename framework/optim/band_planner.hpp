@@ -11,6 +11,7 @@
 // the band re-initialised from the global path next cycle, the runner re-plans the global path.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <span>
 #include <string>
@@ -35,6 +36,7 @@ struct BandPlannerSettings {
   int min_samples = 3;
   int max_samples = 500;
   double init_skip_distance = 0.4;
+  bool allow_init_with_backwards_motion = false;  // TEB default
   int inner_iterations = 5;
   int outer_iterations = 4;
   double penalty_epsilon = 0.1;
@@ -60,6 +62,7 @@ struct PlannerTerm {
   double weight = 1.0;
   bool constraint = false;
   bool adaptive_weight = false;
+  std::array<bool, 4> modes{true, true, true, true};  // used in these PlanningModes only
 };
 
 struct PlanRequest {
@@ -114,6 +117,10 @@ class BandPlanner {
   double local_path(const PlanRequest& request, Path& out) const;
   bool human_in_the_way(const PlanRequest& request) const;  // a reason to wait (liveness guard)
   bool warm_start(const Pose2D& start, const Pose2D& goal);
+  [[nodiscard]] BandInitOptions init_options() const {
+    return {settings_.dt_ref, settings_.init_skip_distance, settings_.min_samples,
+            settings_.allow_init_with_backwards_motion};
+  }
   Twist2D command_from_band() const;
   Status check_feasible(const Costmap& costmap) const;
 

@@ -73,7 +73,8 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
           if (!use.enabled) continue;
           PluginPtr<Term> term;
           if (Status s = create_configured(registry, use, p->spec_.robot, p->hosts_, term); !s) return s;
-          terms.push_back({use.instance, std::move(term), use.weight, use.role == TermRole::kConstraint, use.adaptive_weight});
+          terms.push_back({use.instance, std::move(term), use.weight, use.role == TermRole::kConstraint, use.adaptive_weight,
+                           use.modes});
         }
         PluginPtr<Solver> solver;
         if (Status s = create_configured(registry, *node.solver, p->spec_.robot, p->hosts_, solver); !s) return s;

@@ -234,12 +234,11 @@ class ScenarioValidator {
   }
 
   void parse_modes(const YAML::Node& list, const std::string& key, std::vector<std::string>& out) {
-    static constexpr PlanningMode kModes[] = {PlanningMode::kSingleBand, PlanningMode::kDualBand, PlanningMode::kVelObs,
-                                              PlanningMode::kBackoff};
     for_each_item(list, key, "a list of mode names", [&](const YAML::Node& n, const std::string& k) {
       std::string name;
       if (!fields_.text(n, k, name)) return;
-      if (std::none_of(std::begin(kModes), std::end(kModes), [&](PlanningMode m) { return name == to_string(m); })) {
+      PlanningMode mode = PlanningMode::kSingleBand;
+      if (!planning_mode_from_string(name, mode)) {
         ctx_.error(n, k,
                    fmt::format("unknown planning mode '{}' (modes: SingleBand, DualBand, VelObs, Backoff)", name));
         return;

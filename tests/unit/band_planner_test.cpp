@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 
@@ -166,6 +167,19 @@ TEST(Band, InitialisationSkipsClosePointsAndKeepsStartAndGoal) {
   // A two-point path still gives min_samples poses.
   opt::init_band_from_path({{0, 0, 0}, {1, 0, 0}}, {0.3, 0.4, 5}, band);
   EXPECT_EQ(band.size(), 5u);
+}
+
+TEST(Band, BackwardsInitialisationFacesBackAlongTheWayToAGoalBehind) {
+  hanav::Path behind;  // the robot faces +x, the goal is 3 m behind it
+  for (int i = 0; i <= 30; ++i) behind.push_back({-0.1 * i, 0.0, 0.0});
+  opt::Band band;
+  opt::init_band_from_path(behind, {0.3, 0.4, 3, false}, band);
+  ASSERT_GE(band.size(), 4u);
+  EXPECT_NEAR(std::abs(band[1].theta), std::numbers::pi, 1e-9) << "TEB default: facing along the path";
+  opt::init_band_from_path(behind, {0.3, 0.4, 3, true}, band);
+  for (std::size_t i = 1; i + 1 < band.size(); ++i) EXPECT_NEAR(band[i].theta, 0.0, 1e-9) << "reversing, i " << i;
+  opt::init_band_from_path(straight_path(3.0), {0.3, 0.4, 3, true}, band);
+  EXPECT_NEAR(band[1].theta, 0.0, 1e-9) << "a goal ahead is not affected";
 }
 
 TEST(Band, AutoResizeSplitsLongAndMergesShortSteps) {
@@ -385,6 +399,45 @@ TEST_F(BandPlannerTest, ZeroLimits) {
 TEST_F(BandPlannerTest, SolverFailureOnNanResiduals) {
   speed_->nan_ = true;
   expect_failure(plan(straight_path(3.0)), "failed");
+}
+
+// A term that counts its prepare() calls (and adds nothing).
+class CountingTerm final : public hanav::Term {
+ public:
+  hanav::Status configure(const hanav::Params&, hanav::PluginHost&) override { return {}; }
+  hanav::Status prepare(const hanav::TermCycle&) override {
+    ++prepared;
+    return {};
+  }
+  hanav::TermSignature signature() const override { return {hanav::TermBands::kRobot, 2, 0, hanav::TermPlacement::kEveryWindow, true}; }
+  bool evaluate(const hanav::TermInput&, std::span<double>, double*) const override { return true; }
+  int prepared = 0;
+};
+
+TEST_F(BandPlannerTest, ATermIsUsedOnlyInItsModes) {
+  hf::PluginPtr<hanav::Solver> solver;
+  ASSERT_TRUE(registry_.create<hanav::Solver>("lm", solver));
+  std::vector<opt::PlannerTerm> terms;
+  auto* backoff_only = new CountingTerm();
+  auto* always = new CountingTerm();
+  terms.push_back({"time", hf::PluginPtr<hanav::Term>(new TimeTerm()), 1.0, false, false});
+  terms.push_back({"backoff_only", hf::PluginPtr<hanav::Term>(backoff_only), 1.0, false, false, {false, false, false, true}});
+  terms.push_back({"always", hf::PluginPtr<hanav::Term>(always), 1.0, false, false});
+  opt::BandPlanner planner;
+  ASSERT_TRUE(planner.configure({}, hanav::RobotLimits{}, std::move(terms), std::move(solver), "lm"));
+  const hanav::Path path = straight_path(2.0);
+  opt::PlanRequest request;
+  request.goal = path.back();
+  request.global_path = &path;
+  request.mode = hanav::PlanningMode::kDualBand;
+  (void)planner.plan(request);
+  EXPECT_EQ(backoff_only->prepared, 0) << "not in DualBand";
+  const int after_dual = always->prepared;
+  EXPECT_GT(after_dual, 0);
+  request.mode = hanav::PlanningMode::kBackoff;
+  (void)planner.plan(request);
+  EXPECT_GT(backoff_only->prepared, 0) << "in Backoff";
+  EXPECT_GT(always->prepared, after_dual);
 }
 
 TEST_F(BandPlannerTest, ConstraintRoleIsRefusedByALeastSquaresSolver) {

@@ -231,6 +231,40 @@ nodes:
   EXPECT_TRUE(has(16, "nodes.planner.plugin", "unknown plugin 'astar'"));
 }
 
+TEST_F(PipelineValidation, TermModesAreKnownModeNames) {
+  const std::string text = R"(hanav_pipeline: 1
+name: x
+robot: {profile: test_bot}
+nodes:
+  map:
+    kind: costmap
+    layers: [{plugin: grid}]
+  local:
+    kind: band_planner
+    inputs: {costmap: map, path: planner}
+    solver: {plugin: lm}
+    terms:
+      - {plugin: speed, modes: [SingleBand, Backof]}
+      - {plugin: speed, modes: []}
+      - {plugin: speed, modes: [DualBand, VelObs]}
+  planner: {plugin: planner, inputs: {costmap: map}}
+)";
+  EXPECT_FALSE(validate(text));
+  EXPECT_TRUE(has(13, "nodes.local.terms.0.modes.1", "unknown planning mode 'Backof'")) << diagnostics_.format();
+  EXPECT_TRUE(has(14, "nodes.local.terms.1.modes", "non-empty list")) << diagnostics_.format();
+  EXPECT_EQ(diagnostics_.size(), 2u) << diagnostics_.format();
+  std::string good = text;
+  good.replace(good.find("[SingleBand, Backof]"), 20, "[SingleBand, Backoff]");
+  good.replace(good.find("modes: []"), 9, "weight: 1");
+  diagnostics_ = {};
+  const auto spec = validate(good);
+  ASSERT_TRUE(spec) << diagnostics_.format();
+  const auto& terms = spec->node("local")->terms;
+  EXPECT_EQ(terms[0].modes, (std::array<bool, 4>{true, false, false, true}));
+  EXPECT_EQ(terms[1].modes, (std::array<bool, 4>{true, true, true, true})) << "all modes without `modes:`";
+  EXPECT_EQ(terms[2].modes, (std::array<bool, 4>{false, true, true, false}));
+}
+
 TEST_F(PipelineValidation, DanglingInputAndWrongInputKind) {
   const std::string text = R"(hanav_pipeline: 1
 name: x

@@ -41,6 +41,18 @@ constexpr const char* to_string(PlanningMode mode) {
   return "unknown";
 }
 
+// The mode named `name` ("SingleBand", ...), false for any other text (ABI 1.2).
+constexpr bool planning_mode_from_string(std::string_view name, PlanningMode& mode) {
+  for (const PlanningMode m : {PlanningMode::kSingleBand, PlanningMode::kDualBand, PlanningMode::kVelObs,
+                               PlanningMode::kBackoff}) {
+    if (name == to_string(m)) {
+      mode = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 struct PredictorAssignment {
   int human_id = 0;
   std::string predictor;  // instance id under the pipeline's `predictors` node

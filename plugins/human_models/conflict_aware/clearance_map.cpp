@@ -58,4 +58,34 @@ void ClearanceMap::update(const Costmap& map, double radius, double clearance, i
   }
 }
 
+void ClearanceMap::stamp_disc(double x, double y, double radius) {
+  restore();
+  if (!built() || !(radius > 0.0) || !std::isfinite(x) || !std::isfinite(y)) return;
+  const GridGeometry& g = costmap_.geometry();
+  const double r = std::min(radius, 100.0);
+  const auto cell = [&](double v, double origin, unsigned size) {
+    return static_cast<int>(std::clamp(std::floor((v - origin) / g.resolution), -1.0, static_cast<double>(size)));
+  };
+  const int x0 = std::max(0, cell(x - r, g.origin_x, g.size_x));
+  const int x1 = std::min(static_cast<int>(g.size_x) - 1, cell(x + r, g.origin_x, g.size_x));
+  const int y0 = std::max(0, cell(y - r, g.origin_y, g.size_y));
+  const int y1 = std::min(static_cast<int>(g.size_y) - 1, cell(y + r, g.origin_y, g.size_y));
+  std::vector<std::uint8_t>& cells = costmap_.cells();
+  for (int my = y0; my <= y1; ++my) {
+    for (int mx = x0; mx <= x1; ++mx) {
+      const Point2D c = costmap_.map_to_world(mx, my);
+      if (planar_norm(c.x - x, c.y - y) > r) continue;
+      const std::size_t i = static_cast<std::size_t>(my) * g.size_x + static_cast<std::size_t>(mx);
+      stamped_.emplace_back(i, cells[i]);
+      cells[i] = cost::kLethal;
+    }
+  }
+}
+
+void ClearanceMap::restore() {
+  std::vector<std::uint8_t>& cells = costmap_.cells();
+  for (const auto& [i, value] : stamped_) cells[i] = value;
+  stamped_.clear();
+}
+
 }  // namespace hanav::plugins::human_models

@@ -16,6 +16,8 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "hanav/costmap.hpp"
 
@@ -27,8 +29,13 @@ class ClearanceMap {
   void update(const Costmap& map, double radius, double clearance, int wall_cost);
   [[nodiscard]] const Costmap& costmap() const { return costmap_; }
   [[nodiscard]] bool built() const { return source_ != nullptr; }
+  // Marks the cells whose centre lies within `radius` of (x, y) lethal (an agent in the way, for one
+  // plan) until restore() puts them back. Allocates only when the disc outgrows earlier ones.
+  void stamp_disc(double x, double y, double radius);
+  void restore();
 
  private:
+  std::vector<std::pair<std::size_t, std::uint8_t>> stamped_;
   Costmap costmap_;
   const std::uint8_t* source_ = nullptr;
   GridGeometry source_geometry_;

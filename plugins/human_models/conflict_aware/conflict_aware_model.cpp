@@ -117,6 +117,16 @@ ParamSchema ConflictAwareModel::schema() {
             .unit("m")
             .range(0.0, 10.0)
             .doc("paths are planned on the map inflated by the radius, with a cost band this wide beyond it"));
+  s.add(ParamSpec::boolean("replan_around", true)
+            .doc("while an agent blocks it, it also plans around that agent and takes the detour when it is "
+                 "short enough (InHuS's LONGER sub-state)"));
+  s.add(ParamSpec::real("detour_absolute", 1.0)
+            .unit("m")
+            .range(0.0, 1000.0)
+            .doc("a detour is taken when it is less than this much longer (InHuS absolute_path_length_diff 1.0)"));
+  s.add(ParamSpec::real("detour_ratio", 1.3)
+            .range(1.0, 100.0)
+            .doc("... or less than this many times as long (InHuS ratio_path_length_diff 1.3)"));
   s.add(ParamSpec::real("harass_distance", 2.0)
             .unit("m")
             .range(0.0, 100.0)
@@ -167,6 +177,9 @@ Status ConflictAwareModel::configure(const Params& params, PluginHost& /*host*/)
   harass_distance_ = params.real("harass_distance");
   harass_replan_period_ = params.real("harass_replan_period");
   path_clearance_ = params.real("path_clearance");
+  replan_around_ = params.boolean("replan_around");
+  detour_absolute_ = params.real("detour_absolute");
+  detour_ratio_ = params.real("detour_ratio");
   if (!(replan_period_ > 0.0) || !(harass_replan_period_ > 0.0))
     return Status::invalid("conflict_aware: replan_period and harass_replan_period must be > 0 s");
   if (!(slowdown_distance_ > 0.0) || !(carrot_distance_ > 0.0) || !(goal_tolerance_ > 0.0) ||
@@ -204,6 +217,7 @@ Status ConflictAwareModel::reset(const HumanAgent& agent, std::uint64_t seed) {
   next_plan_time_ = 0.0;
   plans_ = 0;
   state_ = ConflictState::kIdle;
+  blocker_ = Blocker{};
   still_since_ = -1.0;
   stepping_aside_ = false;
   robot_aware_ = false;
@@ -224,11 +238,31 @@ void ConflictAwareModel::plan_to(const HumanWorldView& world, const HumanTrack& 
     Status planned = world.planner->plan(clearance_.costmap(), self.pose, goal, tracking_.path(), nullptr);
     if (!planned) planned = world.planner->plan(*world.map, self.pose, goal, tracking_.path(), nullptr);
     if (planned && tracking_.path().size() >= 2) {
+      if (state_ != ConflictState::kIdle && blocker_.found && replan_around_) take_detour(world, self, goal);
       tracking_.restart();
       return;
     }
   }
   tracking_.straight(x, target);  // no planner, or no path: head straight for the target
+}
+
+void ConflictAwareModel::take_detour(const HumanWorldView& world, const HumanTrack& self, const Pose2D& goal) {
+  // InHuS (performance.md §4.3): blocked, it replans with the blocker in its map and accepts a path
+  // < detour_absolute m or < detour_ratio times longer than the one without it. The blocker's disc
+  // is as wide as the conflict test (both radii + corridor_margin), so a detour is clear of it.
+  clearance_.stamp_disc(blocker_.position.x, blocker_.position.y,
+                        self.radius + blocker_.radius + corridor_margin_ + clearance_.costmap().resolution());
+  const Status planned = world.planner->plan(clearance_.costmap(), self.pose, goal, detour_, nullptr);
+  clearance_.restore();
+  if (!planned || detour_.size() < 2) return;
+  const auto length = [](const Path& path) {
+    double sum = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) sum += distance(path[i - 1], path[i]);
+    return sum;
+  };
+  const double direct = length(tracking_.path());
+  const double around = length(detour_);
+  if (around - direct < detour_absolute_ || around < detour_ratio_ * direct) std::swap(tracking_.path(), detour_);
 }
 
 bool ConflictAwareModel::perceives(const HumanWorldView& world, const HumanTrack& self, Vector2 at) const {
@@ -299,7 +333,7 @@ bool ConflictAwareModel::step(const HumanWorldView& world, double dt, HumanTrack
   if (attitude_ == Attitude::kNonStop) {
     motion.interactions.robot = human_models::RobotInteraction::kNone;
   } else {
-    motion = manage_conflict(world, self, motion);
+    motion = manage_conflict(world, self, motion);  // keeps blocker_ for the next plan
   }
   if (!walk(world, dt, motion, self)) return false;
   goals_.advance({self.pose.x, self.pose.y}, waypoint_tolerance_, goal_tolerance_);

@@ -96,6 +96,7 @@ class ConflictAwareModel final : public HumanModel {
   [[nodiscard]] Blocker find_blocker(const HumanWorldView& world, const HumanTrack& self) const;
   Motion manage_conflict(const HumanWorldView& world, const HumanTrack& self, Motion walk);
   bool choose_aside(const HumanWorldView& world, const HumanTrack& self, const Blocker& blocker);
+  void take_detour(const HumanWorldView& world, const HumanTrack& self, const Pose2D& goal);
   bool step_harass(const HumanWorldView& world, double dt, HumanTrack& self);
   bool walk(const HumanWorldView& world, double dt, const Motion& motion, HumanTrack& self);
 
@@ -124,12 +125,17 @@ class ConflictAwareModel final : public HumanModel {
   double harass_distance_ = 2.0;
   double harass_replan_period_ = 0.2;
   double path_clearance_ = 0.5;
+  bool replan_around_ = true;
+  double detour_absolute_ = 1.0;
+  double detour_ratio_ = 1.3;
   bool configured_ = false;
 
   // Episode state (reset).
   human_models::GoalSequence goals_;
   human_models::PathTracking tracking_;
   human_models::ClearanceMap clearance_;
+  Path detour_;       // a plan around the blocker (take_detour)
+  Blocker blocker_;   // the last step's blocker
   double speed_ = 1.2;
   bool reset_ = false;
   bool finished_ = false;

@@ -65,6 +65,7 @@ bool ConflictAwareModel::choose_aside(const HumanWorldView& world, const HumanTr
 ConflictAwareModel::Motion ConflictAwareModel::manage_conflict(const HumanWorldView& world, const HumanTrack& self,
                                                                Motion walk) {
   const Blocker blocker = find_blocker(world, self);
+  blocker_ = blocker;
   if (!blocker.found) {
     state_ = ConflictState::kIdle;
     stepping_aside_ = false;

@@ -15,6 +15,7 @@ bool draws_human(const HumanTrack& human, bool any_assessed, const HumanSelectio
   // CoHAN `reset`: without states every human is drawn, whatever its twist.
   if (!any_assessed) return selection.draw_unassessed;
   if (human.state != HumanState::kStatic) return false;
+  if (!selection.check_twist) return true;
   const double twist = std::abs(human.velocity.vx) + std::abs(human.velocity.vy) + std::abs(human.velocity.omega);
   return twist < selection.still_twist;  // false for a NaN twist
 }
@@ -30,9 +31,13 @@ ParamSchema HumanGaussianLayer::schema(double default_amplitude) {
                  .doc("half-side of the square drawn around a human and the cut-off radius; 0 draws nothing"));
   schema.add(ParamSpec::boolean("variance_is_radius", true)
                  .doc("use var = radius in the Gaussian as CoHAN does; false uses var = radius^2"));
+  // CoHAN also tests the tracked twist against 1e-4, which only a noise-free tracker meets; here the
+  // policy's kStatic mark (with its noise-aware thresholds) decides unless check_twist is on.
+  schema.add(ParamSpec::boolean("check_twist", false)
+                 .doc("also require |vx| + |vy| + |omega| < still_twist, as CoHAN does (for noise-free trackers)"));
   schema.add(ParamSpec::real("still_twist", 1e-4)
                  .range(0.0, 100.0)
-                 .doc("a static human is drawn only if |vx| + |vy| + |omega| (m/s + rad/s) is below this"));
+                 .doc("with check_twist: a static human is drawn only if |vx| + |vy| + |omega| (m/s + rad/s) is below this"));
   schema.add(ParamSpec::boolean("draw_unassessed", true)
                  .doc("draw every human when no human has an assessed state (no mode policy)"));
   return schema;
@@ -49,7 +54,7 @@ Status HumanGaussianLayer::configure(const Params& params, PluginHost& host) {
     return Status::invalid(name + ": still_twist must be a finite number >= 0");
   }
   gaussian_ = HumanGaussian::make(amplitude, radius, params.boolean("variance_is_radius"));
-  selection_ = {still_twist, params.boolean("draw_unassessed")};
+  selection_ = {still_twist, params.boolean("draw_unassessed"), params.boolean("check_twist")};
   previous_ = WorldBounds{};
   return Status::ok();
 }

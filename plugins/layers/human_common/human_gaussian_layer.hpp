@@ -8,7 +8,7 @@
 //
 // Which humans (CoHAN HumanLayer::updateBounds): when some human of the world has an assessed state
 // (HumanTrack::state != kUnknown, set by the host from the mode policy's previous decision), a human
-// is drawn iff its state is kStatic and |vx| + |vy| + |ω| < `still_twist`. When no human is assessed
+// is drawn iff its state is kStatic (and, with `check_twist`, |vx| + |vy| + |ω| < `still_twist`). When no human is assessed
 // (no mode policy; CoHAN: no states message for 1 s), every human is drawn if `draw_unassessed`.
 // Humans with a non-finite position (or heading, for the visibility layer) are skipped.
 //
@@ -37,6 +37,7 @@ enum class HumanGaussianRegion { kAround, kBehind };
 struct HumanSelection {
   double still_twist = 1e-4;    // |vx| + |vy| + |ω| below this counts as standing still
   bool draw_unassessed = true;  // draw every human when none has an assessed state
+  bool check_twist = false;     // also require the twist test (CoHAN); off: the kStatic mark decides
 };
 
 // True when some human has a state other than kUnknown.

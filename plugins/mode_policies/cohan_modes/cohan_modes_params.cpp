@@ -79,6 +79,10 @@ ParamSchema CohanModesPolicy::schema() {
       S::integer("stuck_nearest_rank", 2)
           .range(1, 64)
           .doc("while backing off, the stuck human is still there while among this many nearest candidates (CoHAN 2)"),
+      S::real("stuck_lost_after", 1.0)
+          .unit("s")
+          .range(0.0, 1e6)
+          .doc("a stuck human the tracker stops reporting (occluded) has left after this long (CoHAN: at once)"),
       // Backoff (§3.4).
       S::real("backoff_lateral", 1.0)
           .unit("m")
@@ -89,11 +93,19 @@ ParamSchema CohanModesPolicy::schema() {
           .range(0.0, 100.0)
           .doc("backward offset of the left and right backoff poses"),
       S::real("backoff_behind", 0.5).unit("m").range(0.0, 100.0).doc("backward offset of the behind backoff pose"),
+      S::real("backoff_search_back", 2.0)
+          .unit("m")
+          .range(0.0, 100.0)
+          .doc("left and right poses are also searched up to this far back ([C2]'s search; CoHAN: backoff_back only)"),
+      S::real("backoff_search_step", 0.25)
+          .unit("m")
+          .range(0.01, 100.0)
+          .doc("spacing of the backward distances searched"),
       S::integer("backoff_max_cost", 0)
           .range(0, 252)
           .doc("highest cost of a backoff pose's own cell (CoHAN FREE_SPACE, 0)"),
       S::boolean("backoff_check_footprint", true)
-          .doc("also require no inscribed or lethal cell within the footprint radius of a backoff pose (not in CoHAN)"),
+          .doc("also require no lethal cell within the footprint radius of a backoff pose (not in CoHAN)"),
       S::real("backoff_timeout", 30.0)
           .unit("s")
           .range(0.0, 1e6)
@@ -125,6 +137,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   dual_band_predictor_ = params.string("dual_band_predictor");
   velobs_predictor_ = params.string("velobs_predictor");
   stuck_nearest_rank_ = integer(params, "stuck_nearest_rank");
+  stuck_lost_after_ = params.real("stuck_lost_after");
 
   cohan_modes::StuckOptions& s = stuck_options_;
   s.progress_distance = params.real("progress_distance");
@@ -135,6 +148,8 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   s.lateral = params.real("backoff_lateral");
   s.back = params.real("backoff_back");
   s.behind = params.real("backoff_behind");
+  s.search_back = params.real("backoff_search_back");
+  s.search_step = params.real("backoff_search_step");
   s.max_cost = integer(params, "backoff_max_cost");
   s.check_footprint = params.boolean("backoff_check_footprint");
   s.timeout = params.real("backoff_timeout");
@@ -145,6 +160,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
 
   for (const char* name : {"moving_speed", "still_distance", "forget_after_s", "planning_radius", "progress_distance",
                            "stuck_time", "vicinity_distance", "backoff_lateral", "backoff_back", "backoff_behind",
+                           "backoff_search_back", "backoff_search_step", "stuck_lost_after",
                            "backoff_timeout", "new_goal_distance", "new_goal_angle"})
     if (!std::isfinite(params.real(name))) problem(std::string(name) + " is not finite");
   if (!std::isfinite(footprint_radius_) || footprint_radius_ < 0.0)

@@ -39,7 +39,10 @@ Status CohanModesPolicy::assess(const ModeInput& input, ModeDecision& decision) 
 
   // 1–2. Human states, candidates, visibility (mission_spec.md §3.2).
   states_.update(*world);
-  mode_policies::collect_candidates(*world, planning_radius_, footprint_radius_, placements_, candidates_);
+  // While backing off, "in front" keeps the heading the robot had when the backoff began: a robot that
+  // turns on its way back has not seen the human pass (CoHAN's robot backs off without turning).
+  const Pose2D viewpoint{robot.x, robot.y, stuck_.backing_off() ? stuck_.start_heading() : robot.theta};
+  mode_policies::collect_candidates(*world, viewpoint, planning_radius_, footprint_radius_, placements_, candidates_);
   assess_visibility(*world, input.costmap);
 
   // 3. Backoff exit (§3.4), or a new goal outside backoff (hanav: a new task starts afresh).
@@ -61,6 +64,7 @@ Status CohanModesPolicy::assess(const ModeInput& input, ModeDecision& decision) 
     const mode_policies::Candidate& c = candidates_[visible_.front()];
     const cohan_modes::NearestHuman nearest{world->humans[c.index].id, c.distance, states_.still(c.index)};
     fired = stuck_.detect(now, &nearest, allowed(PlanningMode::kBackoff), goal);
+    if (stuck_.backing_off()) stuck_seen_ = now;
   }
 
   // 4. The decision.
@@ -100,7 +104,13 @@ void CohanModesPolicy::assess_visibility(const WorldSnapshot& world, const Costm
   }
 }
 
-bool CohanModesPolicy::stuck_human_near(const WorldSnapshot& world) const {
+bool CohanModesPolicy::stuck_human_near(const WorldSnapshot& world) {
+  // hanav: a stuck human the tracker stops reporting (hidden behind a pillar, say) is still there
+  // for `stuck_lost_after` s; CoHAN's motion-capture tracker never lost anyone.
+  const bool tracked = std::any_of(world.humans.begin(), world.humans.end(),
+                                   [&](const HumanTrack& h) { return h.id == stuck_.stuck_human(); });
+  if (!tracked) return world.time - stuck_seen_ < stuck_lost_after_;
+  stuck_seen_ = world.time;
   // When stuck, visible = {stuck human} iff it is among the 2 nearest candidates; found = false when
   // the nearest visible human is not the stuck one (§3.2 step 5, §3.3 B1).
   const std::size_t n = std::min(candidates_.size(), static_cast<std::size_t>(stuck_nearest_rank_));

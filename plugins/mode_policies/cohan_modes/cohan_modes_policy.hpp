@@ -42,7 +42,7 @@ class CohanModesPolicy final : public ModePolicy {
   // A new episode (first cycle, or the clock went back), a new goal, a backoff exit.
   void start_episode(const WorldSnapshot& world);
   void assess_visibility(const WorldSnapshot& world, const Costmap* costmap);
-  [[nodiscard]] bool stuck_human_near(const WorldSnapshot& world) const;
+  bool stuck_human_near(const WorldSnapshot& world);
   void leave_backoff(const WorldSnapshot& world);
   // Bands of this cycle; `fired`: the stuck condition held.
   void choose_bands(const WorldSnapshot& world, bool fired, ModeDecision& decision);
@@ -62,6 +62,8 @@ class CohanModesPolicy final : public ModePolicy {
   int crowded_candidates_ = 5;
   int max_bands_ = 2;
   int stuck_nearest_rank_ = 2;
+  double stuck_lost_after_ = 1.0;  // s
+  double stuck_seen_ = 0.0;        // when the stuck human was last tracked
   std::string dual_band_predictor_ = "behind";
   std::string velobs_predictor_ = "velocity";
   std::array<bool, kModeCount> allowed_{true, true, true, true};

@@ -1,6 +1,8 @@
 #include "stuck_backoff.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "mode_policies/common/human_candidates.hpp"
 
@@ -20,6 +22,7 @@ bool goals_differ(const std::optional<Pose2D>& a, const std::optional<Pose2D>& b
 void StuckBackoff::reset(double now, const Pose2D& robot) {
   progress_time_ = now;
   progress_anchor_ = robot;
+  last_robot_ = robot;
   change_count_ = 0;
   backing_off_ = false;
   stuck_human_ = -1;
@@ -32,6 +35,7 @@ void StuckBackoff::reset(double now, const Pose2D& robot) {
 void StuckBackoff::observe_robot(const Pose2D& robot, double now, bool navigating) {
   // last_position_time is refreshed when the robot moved > 0.06 m since the previous control cycle
   // (§3.3 A); `since_last_progress` measures from the last refresh instead (rate independent).
+  last_robot_ = robot;
   const bool moved = distance(robot, progress_anchor_) > options_.progress_distance;
   if (moved || !navigating) progress_time_ = now;
   if (moved || !navigating || !options_.since_last_progress) progress_anchor_ = robot;
@@ -51,6 +55,7 @@ bool StuckBackoff::detect(double now, const NearestHuman* nearest, bool backoff_
     backing_off_ = true;
     stuck_human_ = nearest->id;
     backoff_start_ = now;
+    start_heading_ = last_robot_.theta;
     goal_at_start_ = goal;
     pose_.reset();
     side_ = BackoffSide::kNone;
@@ -62,7 +67,7 @@ bool StuckBackoff::pose_free(const Costmap& map, const Pose2D& pose) const {
   // CoHAN: the cell must be FREE_SPACE (backoff.cpp); off the map it is kUnknown, not free.
   if (map.cost_at(pose.x, pose.y) > options_.max_cost) return false;
   if (!options_.check_footprint) return true;
-  // hanav: no inscribed or lethal cell (nor one off the map) within the footprint disc.
+  // hanav: no lethal cell (nor one off the map) within the footprint disc: the robot fits there.
   const double r = options_.footprint_radius;
   const double res = map.resolution();
   const int cells = static_cast<int>(std::ceil(r / res));
@@ -74,29 +79,39 @@ bool StuckBackoff::pose_free(const Costmap& map, const Pose2D& pose) const {
       const Point2D centre = map.map_to_world(mx, my);
       if (planar_norm(centre.x - pose.x, centre.y - pose.y) > r) continue;
       if (!map.in_bounds(mx, my)) return false;
-      if (map.at(static_cast<unsigned>(mx), static_cast<unsigned>(my)) >= cost::kInscribed) return false;
+      if (map.at(static_cast<unsigned>(mx), static_cast<unsigned>(my)) >= cost::kLethal) return false;
     }
   }
   return true;
 }
 
 void StuckBackoff::seek_pose(const Costmap* map, const Pose2D& robot) {
-  if (!backing_off_ || pose_ || map == nullptr || map->size_x() == 0 || map->size_y() == 0) return;
-  // L = (−0.2, +1.0), R = (−0.2, −1.0), B = (−0.5, 0), robot frame, robot heading (§3.4).
-  const struct {
-    BackoffSide side;
-    double forward;
-    double left;
-  } candidates[] = {{BackoffSide::kLeft, -options_.back, options_.lateral},
-                    {BackoffSide::kRight, -options_.back, -options_.lateral},
-                    {BackoffSide::kBehind, -options_.behind, 0.0}};
-  for (const auto& c : candidates) {
-    const Pose2D pose = mode_policies::robot_frame_to_map(robot, c.forward, c.left);
-    if (pose_free(*map, pose)) {
-      pose_ = pose;
-      side_ = c.side;
-      return;
+  if (!backing_off_ || map == nullptr || map->size_x() == 0 || map->size_y() == 0) return;
+  // A side pose, once found, is kept; a step behind is only the way to one (CoHAN retries its
+  // recovery every cycle while it returns false, which it does for B).
+  if (pose_ && side_ != BackoffSide::kBehind) return;
+  // L = (−0.2, +1.0), R = (−0.2, −1.0), robot frame, robot heading (§3.4); hanav, as [C2]'s search
+  // of spots farther back: the same sides at `search_step` intervals up to `search_back` behind.
+  const double farthest = std::max(options_.back, options_.search_back);
+  const double step = options_.search_step > 0.0 ? options_.search_step : farthest - options_.back + 1.0;
+  for (double back = options_.back; back <= farthest + 1e-9; back += step) {
+    for (const auto& [side, left] : {std::pair{BackoffSide::kLeft, options_.lateral},
+                                     std::pair{BackoffSide::kRight, -options_.lateral}}) {
+      const Pose2D pose = mode_policies::robot_frame_to_map(robot, -back, left);
+      if (pose_free(*map, pose)) {
+        pose_ = pose;
+        side_ = side;
+        return;
+      }
     }
+  }
+  // B = (−0.5, 0): one step back, then look again ("move back slowly until it can go either left or
+  // right", the paper); the next step once this one is (nearly) reached.
+  if (pose_ && distance(robot, *pose_) > options_.behind_reached) return;
+  const Pose2D behind = mode_policies::robot_frame_to_map(robot, -options_.behind, 0.0);
+  if (pose_free(*map, behind)) {
+    pose_ = behind;
+    side_ = BackoffSide::kBehind;
   }
 }
 

@@ -9,11 +9,12 @@
 // (→ VelObs); when it exceeds `velobs_cycles` (20 more such cycles) and Backoff is allowed, that
 // human is the stuck human and the backoff begins. The counter is not reset when the condition
 // fails (CoHAN): once it fired, bands stay VelObs until `reset`.
-// Backoff pose: left (−back, +lateral), right (−back, −lateral), behind (−behind, 0) in the robot
-// frame with the robot's heading; the first whose cell costs ≤ `max_cost` (CoHAN: FREE, 0) and —
-// hanav, with `check_footprint` — whose disc of the footprint radius holds no inscribed or lethal
-// cell (nor one off the map). Searched each cycle until one is found (CoHAN retries its recovery
-// every cycle), then kept.
+// Backoff pose: left (−back, +lateral), right (−back, −lateral) in the robot frame with the robot's
+// heading — hanav, after [C2]: also farther back, every `search_step` up to `search_back` — the
+// first whose cell costs ≤ `max_cost` (CoHAN: FREE, 0) and, with `check_footprint`, whose disc of
+// the footprint radius holds no lethal cell (nor one off the map); kept once found. Else behind
+// (−behind, 0): a step back, after which the sides are searched again (CoHAN retries its recovery
+// every cycle while it only found B), and the next step when it is reached.
 // Exit (`exit_reason`): a new navigation goal; `timeout` since the backoff began (hanav: from the
 // start of the backoff, also while no pose was found; CoHAN from publishing the backoff goal); the
 // stuck human no longer among the nearest candidates (the policy's test).
@@ -35,6 +36,9 @@ struct StuckOptions {
   double lateral = 1.0;  // m, backoff_lateral
   double back = 0.2;     // m, backoff_back (of the side poses)
   double behind = 0.5;   // m, backoff_behind
+  double behind_reached = 0.15;  // m: a step behind this close is done, the next one is taken
+  double search_back = 2.0;      // m, backoff_search_back: side poses searched this far behind
+  double search_step = 0.25;     // m, backoff_search_step
   int max_cost = 0;      // a backoff pose's own cell may cost this much (FREE_SPACE 0)
   bool check_footprint = true;
   double footprint_radius = 0.34;   // m, PluginHost::robot()
@@ -89,6 +93,8 @@ class StuckBackoff {
   [[nodiscard]] bool backing_off() const { return backing_off_; }
   [[nodiscard]] int stuck_human() const { return stuck_human_; }
   [[nodiscard]] double backoff_age(double now) const { return now - backoff_start_; }
+  // The robot's heading when the backoff began (the last observed pose's).
+  [[nodiscard]] double start_heading() const { return start_heading_; }
   [[nodiscard]] const std::optional<Pose2D>& pose() const { return pose_; }
   [[nodiscard]] BackoffSide side() const { return side_; }
   [[nodiscard]] const StuckOptions& options() const { return options_; }
@@ -103,6 +109,8 @@ class StuckBackoff {
   bool backing_off_ = false;
   int stuck_human_ = -1;
   double backoff_start_ = 0.0;
+  double start_heading_ = 0.0;
+  Pose2D last_robot_;
   std::optional<Pose2D> goal_at_start_;
   std::optional<Pose2D> pose_;
   BackoffSide side_ = BackoffSide::kNone;

@@ -22,11 +22,16 @@ Placement place_human(const Pose2D& robot, const HumanTrack& human, double plann
 
 void collect_candidates(const WorldSnapshot& world, double planning_radius, double footprint_radius,
                         std::vector<Placement>& placements, std::vector<Candidate>& candidates) {
+  collect_candidates(world, world.robot.pose, planning_radius, footprint_radius, placements, candidates);
+}
+
+void collect_candidates(const WorldSnapshot& world, const Pose2D& viewpoint, double planning_radius,
+                        double footprint_radius, std::vector<Placement>& placements, std::vector<Candidate>& candidates) {
   placements.clear();
   candidates.clear();
   for (std::size_t i = 0; i < world.humans.size(); ++i) {
     double d = 0.0;
-    const Placement p = place_human(world.robot.pose, world.humans[i], planning_radius, footprint_radius, d);
+    const Placement p = place_human(viewpoint, world.humans[i], planning_radius, footprint_radius, d);
     placements.push_back(p);
     if (p == Placement::kCandidate) candidates.push_back({i, d});
   }

@@ -50,6 +50,10 @@ Placement place_human(const Pose2D& robot, const HumanTrack& human, double plann
 // Both vectors are replaced; they allocate only when they grow past their capacity.
 void collect_candidates(const WorldSnapshot& world, double planning_radius, double footprint_radius,
                         std::vector<Placement>& placements, std::vector<Candidate>& candidates);
+// The same seen from `viewpoint` instead of the robot's pose (e.g. the robot's position with the
+// heading it had before it turned while backing off).
+void collect_candidates(const WorldSnapshot& world, const Pose2D& viewpoint, double planning_radius,
+                        double footprint_radius, std::vector<Placement>& placements, std::vector<Candidate>& candidates);
 
 // The map pose of the offset (forward, left) in the robot frame, keeping the robot's heading
 // (CoHAN's backoff candidates, mission_spec.md §3.4).

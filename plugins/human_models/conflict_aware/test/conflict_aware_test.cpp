@@ -118,7 +118,8 @@ struct CorridorScene {
 };
 
 TEST(ConflictAwareModel, CooperativeApproachesWaitsAndProceedsWhenTheRobotLeaves) {
-  CorridorScene scene({});  // the default, as InHuS: waits, never steps aside
+  // The defaults, as InHuS, but no detour (the 3 m corridor has room for one): waits, never steps aside.
+  CorridorScene scene({{"replan_around", false}});
   bool approached = false;
   double blocked_at = -1.0;
   double max_sideways = 0.0;
@@ -148,8 +149,31 @@ TEST(ConflictAwareModel, CooperativeApproachesWaitsAndProceedsWhenTheRobotLeaves
   EXPECT_GT(scene.planner.calls, 10) << "replans every 0.5 s";
 }
 
+TEST(ConflictAwareModel, ByDefaultItWalksAroundARobotWhenTheDetourIsShort) {
+  CorridorScene scene({});  // 3 m corridor, the robot standing in its middle: room to pass
+  double min_gap = 1e9;
+  double max_sideways = 0.0;
+  scene.sim.on_step = [&](HumanSim& s) {
+    min_gap = std::min(min_gap, scene.robot_distance() - 0.3 - s.robot_radius);
+    max_sideways = std::max(max_sideways, std::abs(s.tracks[0].pose.y - 2.0));
+  };
+  ASSERT_TRUE(scene.sim.run(30.0));
+  EXPECT_TRUE(scene.model->finished()) << "passed the standing robot";
+  EXPECT_GT(max_sideways, 0.3 + 0.34 + 0.2 - 0.05) << "around it, clear of the conflict corridor";
+  EXPECT_GT(min_gap, 0.1);
+  EXPECT_FALSE(scene.model->stepping_aside());
+}
+
+TEST(ConflictAwareModel, NoDetourWhenItIsTooLong) {
+  CorridorScene scene({{"detour_absolute", 0.0}, {"detour_ratio", 1.0}});  // no detour is short enough
+  scene.sim.on_step = [](HumanSim&) {};
+  ASSERT_TRUE(scene.sim.run(20.0));
+  EXPECT_FALSE(scene.model->finished());
+  EXPECT_EQ(scene.model->state(), ConflictState::kBlocked) << "waits behind the robot";
+}
+
 TEST(ConflictAwareModel, CooperativeStepsAsideWhenTheRobotWaitsToo) {
-  CorridorScene scene({{"step_aside", true}});  // yield_after 5 s
+  CorridorScene scene({{"step_aside", true}, {"replan_around", false}});  // yield_after 5 s
   double blocked_at = -1.0;
   double aside_at = -1.0;
   double min_y_aside = 1e9;

@@ -118,8 +118,17 @@ TEST(HumanSafetyLayer, EveryHumanWhenNoneIsAssessed) {
   EXPECT_EQ(off.written_cells(), 0);
 }
 
-TEST(HumanSafetyLayer, StaticStateWithTwistIsNotDrawn) {
+TEST(HumanSafetyLayer, TheStaticMarkDecidesByDefault) {
   Fixture f({}, 201, 101);
+  f.world.humans = {make_human(1, -3.5, 0.0, 0.0, HumanState::kStatic, {0.04, 0.03, 0.0}),  // tracker noise
+                    make_human(2, 0.0, 0.0, 0.0, HumanState::kMoving, {0.0, 0.0, 0.0})};
+  f.draw();
+  EXPECT_EQ(f.at(-70, 0), 150) << "marked static: drawn, whatever the noisy twist";
+  EXPECT_EQ(f.at(0, 0), 0) << "not marked static: the planner's";
+}
+
+TEST(HumanSafetyLayer, WithCheckTwistAStaticStateWithTwistIsNotDrawn) {
+  Fixture f({{"check_twist", true}}, 201, 101);
   f.world.humans = {make_human(1, -3.5, 0.0, 0.0, HumanState::kStatic, {0.01, 0.0, 0.0}),
                     make_human(2, 0.0, 0.0, 0.0, HumanState::kStatic, {0.0, 0.0, -0.001}),
                     make_human(3, 3.5, 0.0, 0.0, HumanState::kStatic, {2e-5, -2e-5, 5e-5})};
@@ -128,7 +137,7 @@ TEST(HumanSafetyLayer, StaticStateWithTwistIsNotDrawn) {
   EXPECT_EQ(f.at(0, 0), 0);
   EXPECT_EQ(f.at(70, 0), 150);  // |vx| + |vy| + |ω| = 9e-5 < 1e-4
 
-  Fixture noisy({{"still_twist", 0.05}}, 201, 101);
+  Fixture noisy({{"check_twist", true}, {"still_twist", 0.05}}, 201, 101);
   noisy.world.humans = f.world.humans;
   noisy.draw();
   EXPECT_EQ(noisy.at(-70, 0), 150);

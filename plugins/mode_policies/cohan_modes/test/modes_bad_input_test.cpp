@@ -84,8 +84,7 @@ TEST(CohanModesBadInput, TheStuckHumanVanishingEndsTheBackoff) {
   Scene s;
   to_backoff(s);
   s.remove(1);
-  s.step();
-  EXPECT_NE(s.decision.mode, PlanningMode::kBackoff);
+  EXPECT_EQ(s.run_while(PlanningMode::kBackoff, 20), 10) << "after stuck_lost_after (1 s)";
   EXPECT_FALSE(s.decision.goal_override.has_value());
   EXPECT_TRUE(s.reason_has("backoff ended: human 1 passed or left")) << s.decision.reason;
 }
@@ -108,8 +107,8 @@ TEST(CohanModesBadInput, NaNTracksAreSkipped) {
 
 TEST(CohanModesBadInput, ABackoffBlockedOnEverySideWaitsInPlaceAndTimesOut) {
   Scene s;
-  s.wall(-0.6, 0.2, 0.8, 1.2);     // left
-  s.wall(-0.6, 0.2, -1.2, -0.8);   // right
+  s.wall(-2.8, 0.2, 0.8, 1.2);     // left, as far back as the search goes (2 m + the footprint)
+  s.wall(-2.8, 0.2, -1.2, -0.8);   // right
   s.wall(-0.7, -0.45, -0.2, 0.2);  // behind
   to_backoff(s);
   EXPECT_FALSE(s.decision.goal_override.has_value());

@@ -59,16 +59,55 @@ TEST(CohanModesStuck, WithTheLeftBlockedTheRobotBacksOffToTheRight) {
   EXPECT_TRUE(s.reason_has("right")) << s.decision.reason;
 }
 
-TEST(CohanModesStuck, AnInscribedCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) {
+TEST(CohanModesStuck, ALethalCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) {
   for (const bool check : {true, false}) {
     Scene s({{"backoff_check_footprint", check}});
     int mx = 0;
     int my = 0;
     ASSERT_TRUE(s.map.world_to_map(-0.2, 1.25, mx, my));  // 0.25 m from the left pose
-    s.map.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kInscribed);
+    s.map.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kLethal);
     stuck_until_backoff(s);
     expect_pose(s.decision.goal_override, -0.2, check ? -1.0 : 1.0);
   }
+  // An inscribed cell only marks where the centre may not be: in the disc it does not rule the pose out.
+  Scene inscribed;
+  int mx = 0;
+  int my = 0;
+  ASSERT_TRUE(inscribed.map.world_to_map(-0.2, 1.25, mx, my));
+  inscribed.map.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kInscribed);
+  stuck_until_backoff(inscribed);
+  expect_pose(inscribed.decision.goal_override, -0.2, 1.0);
+}
+
+TEST(CohanModesStuck, WithBothSidesWalledBesideTheRobotASideFartherBackIsChosen) {
+  Scene s;
+  s.wall(-1.0, 0.3, 0.5, 1.5);    // left of the robot, x -1.0 .. 0.3
+  s.wall(-1.0, 0.3, -1.5, -0.5);  // right
+  stuck_until_backoff(s);
+  // Back 0.2, 0.45, ..., 1.45 m: the first whose footprint disc (0.34 m) clears the walls' end at x -1.0.
+  expect_pose(s.decision.goal_override, -1.45, 1.0);
+}
+
+TEST(CohanModesStuck, WithNoSideFreeTheRobotStepsBackUntilASideIs) {
+  Scene s({{"backoff_search_back", 0.0}});  // CoHAN's candidates only: (-0.2, +-1.0), then behind
+  s.wall(-1.0, 0.3, 0.5, 1.5);
+  s.wall(-1.0, 0.3, -1.5, -0.5);
+  stuck_until_backoff(s);
+  expect_pose(s.decision.goal_override, -0.5, 0.0);
+  EXPECT_TRUE(s.reason_has("behind")) << s.decision.reason;
+  s.world.robot.pose = {-0.2, 0.0, 0.0};  // on its way: the step is kept
+  s.step();
+  expect_pose(s.decision.goal_override, -0.5, 0.0);
+  s.world.robot.pose = {-0.45, 0.0, 0.0};  // reached: the sides are still walled, the next step
+  s.step();
+  expect_pose(s.decision.goal_override, -0.95, 0.0);
+  s.world.robot.pose = {-1.4, 0.0, 0.0};  // past the walls: the left side is free at (-1.6, 1.0)
+  s.step();
+  expect_pose(s.decision.goal_override, -1.6, 1.0);
+  EXPECT_TRUE(s.reason_has("left")) << s.decision.reason;
+  s.world.robot.pose = {-1.5, 0.5, 0.0};  // a side pose is kept
+  s.step();
+  expect_pose(s.decision.goal_override, -1.6, 1.0);
 }
 
 TEST(CohanModesStuck, TheCounterIsNotResetWhenTheRobotMovesAgain) {
@@ -97,6 +136,33 @@ TEST(CohanModesBackoffExit, TheHumanWalkingPastEndsTheBackoffAndResetsTheModes) 
   s.step();
   EXPECT_EQ(s.decision.mode, PlanningMode::kDualBand);  // change counter back to 0
   EXPECT_EQ(s.predictor(2), "behind");
+}
+
+TEST(CohanModesBackoffExit, TheRobotTurningOnItsWayBackDoesNotEndTheBackoff) {
+  Scene s;
+  stuck_until_backoff(s);
+  s.world.robot.pose = {-0.1, 0.4, 2.0};  // turned left by 2 rad: the standing human is behind its heading
+  s.steps(3);
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff) << s.decision.reason;
+  EXPECT_EQ(s.state(1), HumanState::kBlocked);
+  s.human(1, -1.5, 0.5, -1.0, 0.0);  // it passes: behind the heading the backoff began with
+  s.step();
+  EXPECT_TRUE(s.reason_has("backoff ended: human 1 passed or left")) << s.decision.reason;
+}
+
+TEST(CohanModesBackoffExit, AStuckHumanHiddenForAMomentHasNotLeft) {
+  Scene s;
+  stuck_until_backoff(s);
+  const std::vector<hanav::HumanTrack> tracked = s.world.humans;
+  s.world.humans.clear();  // occluded: the tracker reports nobody
+  s.steps(9);              // 0.9 s < stuck_lost_after 1 s
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff) << s.decision.reason;
+  s.world.humans = tracked;  // seen again, still standing there
+  s.step();
+  EXPECT_EQ(s.decision.mode, PlanningMode::kBackoff) << s.decision.reason;
+  s.world.humans.clear();
+  EXPECT_EQ(s.run_while(PlanningMode::kBackoff, 20), 10) << "gone for stuck_lost_after (1 s): it left";
+  EXPECT_TRUE(s.reason_has("human 1 passed or left")) << s.decision.reason;
 }
 
 TEST(CohanModesBackoffExit, ASecondHumanNearerThanTheStuckOneDoesNotEndItButTwoDo) {
