@@ -77,6 +77,15 @@ add_dependencies(hateb_scenarios_test hanav_sim_base hanav_ideal hanav_scripted 
                  hanav_inflation hanav_lm hanav_constant_velocity hanav_goal_bayes hanav_behind_robot hanav_external
                  hanav_cohan_modes hanav_fixed_mode hanav_human_safety hanav_human_visibility
                  ${term_plugins})
+# Scenario files with `expect:` (tests/scenarios/*/*.yaml): `hanav run FILE` exits 0 only when every
+# expectation holds. The plugins they need are those of hateb_scenarios_test (built before it).
+file(GLOB hanav_expect_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*/*.yaml)
+foreach(scenario ${hanav_expect_scenarios})
+  get_filename_component(scenario_name ${scenario} NAME_WE)
+  add_test(NAME scenario_${scenario_name} COMMAND hanav run ${scenario})
+  set_tests_properties(scenario_${scenario_name} PROPERTIES LABELS scenario)
+endforeach()
+
 hanav_unit_test(prediction_test unit/prediction_test.cpp)
 target_link_libraries(prediction_test PRIVATE hanav_eval)
 hanav_unit_test(cli_predict_test unit/cli_predict_test.cpp)

@@ -80,13 +80,15 @@ TEST(RunCommand, ExitsTwoOnBadInputNamingFileAndKey) {
 
 TEST(EvalCommand, RepetitionsAndPipelinesMakeOneRecordEachWithTheMetricKeys) {
   const fs::path out = scratch("eval");
-  const auto r = run_hanav("eval " + kOpenSpace + " --pipeline " + kSource + "/configs/pipelines/teb_baseline.yaml --pipeline " +
+  // The crossing: in open_space the InHuS-like human walks round a blind robot (its detours).
+  const std::string crossing = kSource + "/configs/scenarios/open_space_crossing.yaml";
+  const auto r = run_hanav("eval " + crossing + " --pipeline " + kSource + "/configs/pipelines/teb_baseline.yaml --pipeline " +
                            kSource + "/configs/pipelines/teb_blind.yaml --repetitions 2 --jobs 2 --json --out " + out.string() +
                            " 2>/dev/null");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json records = nlohmann::json::parse(r.out);
   ASSERT_EQ(records.size(), 2u);
-  EXPECT_EQ(records[0]["scenario"], "open_space");
+  EXPECT_EQ(records[0]["scenario"], "open_space_crossing");
   EXPECT_EQ(records[0]["pipeline"], "teb_baseline");
   EXPECT_EQ(records[1]["pipeline"], "teb_blind");
   for (const auto& rec : records) {
@@ -100,10 +102,10 @@ TEST(EvalCommand, RepetitionsAndPipelinesMakeOneRecordEachWithTheMetricKeys) {
   EXPECT_EQ(records[0]["success_rate"], 1.0);    // the baseline gives way
   EXPECT_GT(records[1]["collisions"].get<int>(), 0);  // the blind planner walks into the human
   for (const char* f : {"summary.md", "summary.csv", "summary.json", "report.html"}) EXPECT_TRUE(fs::exists(out / f)) << f;
-  EXPECT_TRUE(fs::exists(out / "runs/open_space/teb_baseline/seed_1/timeseries.svg"));
-  EXPECT_TRUE(fs::exists(out / "runs/open_space/teb_blind/seed_2/trajectory.svg"));
+  EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"));
+  EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_blind/seed_2/trajectory.svg"));
   const std::string html = read(out / "report.html");
-  EXPECT_NE(html.find("runs/open_space/teb_baseline/seed_1/timeseries.svg"), std::string::npos);
+  EXPECT_NE(html.find("runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);  // opens with no network
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_NE(read(out / "summary.md").find("| Scenario | Pipeline | Success | Collisions | Path Length (m)"), std::string::npos);

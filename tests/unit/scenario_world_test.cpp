@@ -347,7 +347,10 @@ TEST(ShippedScenarios, AllLoadWithoutProblemsAndExpand) {
     ASSERT_TRUE(s) << file << "\n" << d.format();
     EXPECT_EQ(s->name, file.stem().string());
     EXPECT_FALSE(s->run.pipeline.empty()) << file;
-    EXPECT_EQ(s->robot.profile, "pr2_diff") << file;
+    // Table I runs on CoHAN's holonomic PR2, the other scenarios on the differential-drive one.
+    const bool table_one = s->name == "open_space" || s->name == "narrow_passage" || s->name == "pillar_corridor" ||
+                           s->name.starts_with("narrow_corridor");  // and its non_stop variant
+    EXPECT_EQ(s->robot.profile, table_one ? "pr2" : "pr2_diff") << file;
     EXPECT_DOUBLE_EQ(s->run.sim_dt, 0.05) << file;
     EXPECT_EQ(s->run.seed, 1u) << file;
     std::vector<sc::Human> humans;

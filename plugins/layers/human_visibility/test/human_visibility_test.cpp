@@ -67,7 +67,12 @@ TEST(HumanVisibilityLayer, UsesTheSharedSelection) {
   f.draw();
   EXPECT_EQ(f.at(-70, 0), 254);
   EXPECT_EQ(f.at(0, 0), 0);
-  EXPECT_EQ(f.at(70, 0), 0);
+  EXPECT_EQ(f.at(70, 0), 254) << "marked static: drawn, whatever its tracked twist";
+  Fixture twist({{"check_twist", true}}, 201, 101);
+  twist.world.humans = f.world.humans;
+  twist.draw();
+  EXPECT_EQ(twist.at(-70, 0), 254);
+  EXPECT_EQ(twist.at(70, 0), 0) << "check_twist: a static human with a twist is not drawn";
 
   Fixture unassessed({}, 201, 101);
   unassessed.world.humans = {make_human(1, -3.5, 0.0), make_human(2, 0.0, 0.0)};
