@@ -69,6 +69,9 @@ nodes:
       - {plugin: velocity}
       - {plugin: acceleration}
       - {plugin: acceleration_start}
+      # Backoff: arrive at the backoff pose at rest (TEB's goal-acceleration edge): at full speed the
+      # base's own deceleration would carry the robot past the pose, into the wall beside it.
+      - {plugin: acceleration_goal, modes: [Backoff]}
       - {plugin: kinematics_diff_drive, modes: [SingleBand, DualBand, VelObs]}
       # Backoff: "the robot moves back slowly without showing its back" (the paper, §III-C): backward
       # motion is not penalised and a holonomic robot may move sideways without turning (a diff-drive

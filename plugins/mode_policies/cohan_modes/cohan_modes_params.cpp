@@ -97,6 +97,10 @@ ParamSchema CohanModesPolicy::schema() {
           .unit("m")
           .range(0.0, 100.0)
           .doc("left and right poses are also searched up to this far back ([C2]'s search; CoHAN: backoff_back only)"),
+      S::real("backoff_slide", 0.5)
+          .unit("m")
+          .range(0.0, 100.0)
+          .doc("a free side pose is moved up to this much farther to its side while it stays free (hanav)"),
       S::real("backoff_search_step", 0.25)
           .unit("m")
           .range(0.01, 100.0)
@@ -150,6 +154,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   s.behind = params.real("backoff_behind");
   s.search_back = params.real("backoff_search_back");
   s.search_step = params.real("backoff_search_step");
+  s.slide = params.real("backoff_slide");
   s.max_cost = integer(params, "backoff_max_cost");
   s.check_footprint = params.boolean("backoff_check_footprint");
   s.timeout = params.real("backoff_timeout");
@@ -160,7 +165,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
 
   for (const char* name : {"moving_speed", "still_distance", "forget_after_s", "planning_radius", "progress_distance",
                            "stuck_time", "vicinity_distance", "backoff_lateral", "backoff_back", "backoff_behind",
-                           "backoff_search_back", "backoff_search_step", "stuck_lost_after",
+                           "backoff_search_back", "backoff_search_step", "backoff_slide", "stuck_lost_after",
                            "backoff_timeout", "new_goal_distance", "new_goal_angle"})
     if (!std::isfinite(params.real(name))) problem(std::string(name) + " is not finite");
   if (!std::isfinite(footprint_radius_) || footprint_radius_ < 0.0)

@@ -69,7 +69,11 @@ Status CohanModesPolicy::assess(const ModeInput& input, ModeDecision& decision) 
 
   // 4. The decision.
   if (stuck_.backing_off()) {
-    stuck_.seek_pose(input.costmap, robot);
+    // Offsets measured along the way the robot was going when the backoff began (its global path),
+    // so that "back" is back along it and "left/right" off it, where the human walks, even when the
+    // robot stands at an angle to the corridor (hanav; CoHAN: the robot's heading, kept straight).
+    if (fired) backoff_frame_ = path_direction(input.global_path, robot);
+    stuck_.seek_pose(input.costmap, robot, backoff_frame_);
     write_backoff(*world, input.costmap, decision);
   } else {
     choose_bands(*world, fired, decision);
@@ -102,6 +106,25 @@ void CohanModesPolicy::assess_visibility(const WorldSnapshot& world, const Costm
     visible_.push_back(k);
     visible_human_[candidates_[k].index] = 1;
   }
+}
+
+double CohanModesPolicy::path_direction(const Path* path, const Pose2D& robot) {
+  constexpr double kAhead = 1.0;  // m along the path from the pose nearest the robot
+  if (path == nullptr || path->size() < 2) return robot.theta;
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < path->size(); ++i)
+    if (distance((*path)[i], robot) < distance((*path)[nearest], robot)) nearest = i;
+  std::size_t far = nearest;
+  double walked = 0.0;
+  while (far + 1 < path->size() && walked < kAhead) {
+    walked += distance((*path)[far], (*path)[far + 1]);
+    ++far;
+  }
+  const Pose2D& a = (*path)[nearest];
+  const Pose2D& b = (*path)[far];
+  if (far == nearest || !(distance(a, b) > 1e-6) || !mode_policies::finite(a) || !mode_policies::finite(b))
+    return robot.theta;
+  return std::atan2(b.y - a.y, b.x - a.x);
 }
 
 bool CohanModesPolicy::stuck_human_near(const WorldSnapshot& world) {

@@ -43,6 +43,9 @@ class CohanModesPolicy final : public ModePolicy {
   void start_episode(const WorldSnapshot& world);
   void assess_visibility(const WorldSnapshot& world, const Costmap* costmap);
   bool stuck_human_near(const WorldSnapshot& world);
+  // The direction of `path` about 1 m on from its pose nearest the robot (the robot's heading
+  // without a usable path).
+  static double path_direction(const Path* path, const Pose2D& robot);
   void leave_backoff(const WorldSnapshot& world);
   // Bands of this cycle; `fired`: the stuck condition held.
   void choose_bands(const WorldSnapshot& world, bool fired, ModeDecision& decision);
@@ -64,6 +67,7 @@ class CohanModesPolicy final : public ModePolicy {
   int stuck_nearest_rank_ = 2;
   double stuck_lost_after_ = 1.0;  // s
   double stuck_seen_ = 0.0;        // when the stuck human was last tracked
+  double backoff_frame_ = 0.0;     // rad: "forward" of the backoff offsets (path_direction)
   std::string dual_band_predictor_ = "behind";
   std::string velobs_predictor_ = "velocity";
   std::array<bool, kModeCount> allowed_{true, true, true, true};

@@ -10,6 +10,7 @@ namespace hanav::plugins::cohan_modes {
 
 namespace {
 constexpr double kTimeEpsilon = 1e-9;  // s: 20 cycles of 0.1 s are 2 s, whatever the rounding
+constexpr double kSlideStep = 0.05;    // m
 }  // namespace
 
 bool goals_differ(const std::optional<Pose2D>& a, const std::optional<Pose2D>& b, double distance_tolerance,
@@ -85,21 +86,34 @@ bool StuckBackoff::pose_free(const Costmap& map, const Pose2D& pose) const {
   return true;
 }
 
-void StuckBackoff::seek_pose(const Costmap* map, const Pose2D& robot) {
+void StuckBackoff::seek_pose(const Costmap* map, const Pose2D& robot, double toward) {
   if (!backing_off_ || map == nullptr || map->size_x() == 0 || map->size_y() == 0) return;
   // A side pose, once found, is kept; a step behind is only the way to one (CoHAN retries its
   // recovery every cycle while it returns false, which it does for B).
   if (pose_ && side_ != BackoffSide::kBehind) return;
   // L = (−0.2, +1.0), R = (−0.2, −1.0), robot frame, robot heading (§3.4); hanav, as [C2]'s search
   // of spots farther back: the same sides at `search_step` intervals up to `search_back` behind.
+  const Pose2D frame{robot.x, robot.y, toward};
+  const auto offset = [&](double forward, double left) {
+    Pose2D p = mode_policies::robot_frame_to_map(frame, forward, left);
+    p.theta = robot.theta;  // no turning (§3.4)
+    return p;
+  };
   const double farthest = std::max(options_.back, options_.search_back);
   const double step = options_.search_step > 0.0 ? options_.search_step : farthest - options_.back + 1.0;
   for (double back = options_.back; back <= farthest + 1e-9; back += step) {
     for (const auto& [side, left] : {std::pair{BackoffSide::kLeft, options_.lateral},
                                      std::pair{BackoffSide::kRight, -options_.lateral}}) {
-      const Pose2D pose = mode_policies::robot_frame_to_map(robot, -back, left);
+      const Pose2D pose = offset(-back, left);
       if (pose_free(*map, pose)) {
+        // hanav: as far to that side as stays free, up to `slide` more, to leave the human the most room.
         pose_ = pose;
+        const double out = left > 0.0 ? 1.0 : -1.0;
+        for (double more = kSlideStep; more <= options_.slide + 1e-9; more += kSlideStep) {
+          const Pose2D further = offset(-back, left + out * more);
+          if (!pose_free(*map, further)) break;
+          pose_ = further;
+        }
         side_ = side;
         return;
       }
@@ -108,7 +122,7 @@ void StuckBackoff::seek_pose(const Costmap* map, const Pose2D& robot) {
   // B = (−0.5, 0): one step back, then look again ("move back slowly until it can go either left or
   // right", the paper); the next step once this one is (nearly) reached.
   if (pose_ && distance(robot, *pose_) > options_.behind_reached) return;
-  const Pose2D behind = mode_policies::robot_frame_to_map(robot, -options_.behind, 0.0);
+  const Pose2D behind = offset(-options_.behind, 0.0);
   if (pose_free(*map, behind)) {
     pose_ = behind;
     side_ = BackoffSide::kBehind;

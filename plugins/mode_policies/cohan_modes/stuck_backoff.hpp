@@ -39,6 +39,7 @@ struct StuckOptions {
   double behind_reached = 0.15;  // m: a step behind this close is done, the next one is taken
   double search_back = 2.0;      // m, backoff_search_back: side poses searched this far behind
   double search_step = 0.25;     // m, backoff_search_step
+  double slide = 0.0;            // m, backoff_slide: a free side pose moves this much farther out while free
   int max_cost = 0;      // a backoff pose's own cell may cost this much (FREE_SPACE 0)
   bool check_footprint = true;
   double footprint_radius = 0.34;   // m, PluginHost::robot()
@@ -85,7 +86,9 @@ class StuckBackoff {
   // §3.3 A: true when the stuck condition held this cycle (the counter went up). May begin the backoff.
   bool detect(double now, const NearestHuman* nearest, bool backoff_allowed, const std::optional<Pose2D>& goal);
   // While backing off without a pose: tries left, right, behind. `map` null: nothing can be checked.
-  void seek_pose(const Costmap* map, const Pose2D& robot);
+  // `toward` (rad): the direction the offsets are measured in, "forward" (hanav: towards the stuck
+  // human, CoHAN's ang_theta; CoHAN: the robot's heading); the poses keep the robot's heading.
+  void seek_pose(const Costmap* map, const Pose2D& robot, double toward);
   [[nodiscard]] BackoffExit exit_reason(double now, bool stuck_human_near, const std::optional<Pose2D>& goal) const;
 
   [[nodiscard]] double stalled_for(double now) const { return now - progress_time_; }

@@ -40,7 +40,7 @@ void expect_pose(const std::optional<hanav::Pose2D>& pose, double x, double y) {
 }
 
 TEST(CohanModesStuck, VelObsAfterTwoSecondsThenBackoffToTheLeftAfterTwentyCycles) {
-  Scene s;
+  Scene s({{"backoff_slide", 0.0}});  // CoHAN's poses, not slid outwards
   stuck_until_backoff(s);
   expect_pose(s.decision.goal_override, -0.2, 1.0);
   EXPECT_TRUE(s.reason_has("Backoff: to (-0.20, 1.00) left, waiting for human 1")) << s.decision.reason;
@@ -52,7 +52,7 @@ TEST(CohanModesStuck, VelObsAfterTwoSecondsThenBackoffToTheLeftAfterTwentyCycles
 }
 
 TEST(CohanModesStuck, WithTheLeftBlockedTheRobotBacksOffToTheRight) {
-  Scene s;
+  Scene s({{"backoff_slide", 0.0}});  // CoHAN's poses, not slid outwards
   s.wall(-0.6, 0.2, 0.8, 1.2);
   stuck_until_backoff(s);
   expect_pose(s.decision.goal_override, -0.2, -1.0);
@@ -61,7 +61,7 @@ TEST(CohanModesStuck, WithTheLeftBlockedTheRobotBacksOffToTheRight) {
 
 TEST(CohanModesStuck, ALethalCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) {
   for (const bool check : {true, false}) {
-    Scene s({{"backoff_check_footprint", check}});
+    Scene s({{"backoff_check_footprint", check}, {"backoff_slide", 0.0}});
     int mx = 0;
     int my = 0;
     ASSERT_TRUE(s.map.world_to_map(-0.2, 1.25, mx, my));  // 0.25 m from the left pose
@@ -70,7 +70,7 @@ TEST(CohanModesStuck, ALethalCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) 
     expect_pose(s.decision.goal_override, -0.2, check ? -1.0 : 1.0);
   }
   // An inscribed cell only marks where the centre may not be: in the disc it does not rule the pose out.
-  Scene inscribed;
+  Scene inscribed({{"backoff_slide", 0.0}});
   int mx = 0;
   int my = 0;
   ASSERT_TRUE(inscribed.map.world_to_map(-0.2, 1.25, mx, my));
@@ -80,7 +80,7 @@ TEST(CohanModesStuck, ALethalCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) 
 }
 
 TEST(CohanModesStuck, WithBothSidesWalledBesideTheRobotASideFartherBackIsChosen) {
-  Scene s;
+  Scene s({{"backoff_slide", 0.0}});  // CoHAN's poses, not slid outwards
   s.wall(-1.0, 0.3, 0.5, 1.5);    // left of the robot, x -1.0 .. 0.3
   s.wall(-1.0, 0.3, -1.5, -0.5);  // right
   stuck_until_backoff(s);
@@ -89,7 +89,7 @@ TEST(CohanModesStuck, WithBothSidesWalledBesideTheRobotASideFartherBackIsChosen)
 }
 
 TEST(CohanModesStuck, WithNoSideFreeTheRobotStepsBackUntilASideIs) {
-  Scene s({{"backoff_search_back", 0.0}});  // CoHAN's candidates only: (-0.2, +-1.0), then behind
+  Scene s({{"backoff_search_back", 0.0}, {"backoff_slide", 0.0}});  // CoHAN's candidates only: (-0.2, +-1.0), then behind
   s.wall(-1.0, 0.3, 0.5, 1.5);
   s.wall(-1.0, 0.3, -1.5, -0.5);
   stuck_until_backoff(s);
@@ -108,6 +108,20 @@ TEST(CohanModesStuck, WithNoSideFreeTheRobotStepsBackUntilASideIs) {
   s.world.robot.pose = {-1.5, 0.5, 0.0};  // a side pose is kept
   s.step();
   expect_pose(s.decision.goal_override, -1.6, 1.0);
+}
+
+TEST(CohanModesStuck, AFreeSidePoseSlidesOutwardsWhileItStaysFree) {
+  Scene s;  // backoff_slide 0.5 m
+  s.wall(-1.0, 0.5, 1.62, 2.5);  // a wall on the left, 1.62 m off the robot's line
+  stuck_until_backoff(s);
+  // (-0.2, 1.0) is free; out to 1.25 the footprint disc (0.34 m) still clears the wall's first cells.
+  ASSERT_TRUE(s.decision.goal_override.has_value());
+  EXPECT_NEAR(s.decision.goal_override->x, -0.2, 1e-9);
+  EXPECT_GT(s.decision.goal_override->y, 1.0 + 0.1);
+  EXPECT_LT(s.decision.goal_override->y, 1.62 - 0.34 + 1e-9) << "not into the wall";
+  Scene open;
+  stuck_until_backoff(open);
+  expect_pose(open.decision.goal_override, -0.2, 1.5);  // nothing in the way: the full 0.5 m
 }
 
 TEST(CohanModesStuck, TheCounterIsNotResetWhenTheRobotMovesAgain) {
