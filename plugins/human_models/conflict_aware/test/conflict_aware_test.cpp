@@ -166,7 +166,6 @@ TEST(ConflictAwareModel, ByDefaultItWalksAroundARobotWhenTheDetourIsShort) {
 
 TEST(ConflictAwareModel, NoDetourWhenItIsTooLong) {
   CorridorScene scene({{"detour_absolute", 0.0}, {"detour_ratio", 1.0}});  // no detour is short enough
-  scene.sim.on_step = [](HumanSim&) {};
   ASSERT_TRUE(scene.sim.run(20.0));
   EXPECT_FALSE(scene.model->finished());
   EXPECT_EQ(scene.model->state(), ConflictState::kBlocked) << "waits behind the robot";
