@@ -221,14 +221,40 @@ Twist2D BandPlanner::command_from_band() const {
 
 Status BandPlanner::check_feasible(const Costmap& costmap) const {
   // TEB isTrajectoryFeasible: the first poses may not touch lethal or inscribed cells (the
-  // inflation layer marks cells closer than the footprint radius as inscribed).
+  // inflation layer marks cells closer than the footprint radius as inscribed), and, as TEB does
+  // when two poses lie farther apart than the robot's radius, the segments between them are sampled
+  // too (here every half cell), so that a band that jumps across a thin wall is refused.
+  // hanav: the robot's own pose (0) is not tested, and on the way out of the cells as bad as the one
+  // it stands on only worse ones are: where it stands is given, and refusing it would hold a robot
+  // that touched an inflated cell still for ever (move_base's recovery behaviours, which get TEB out
+  // of that, are not part of the planner).
+  if (band_.empty()) return Status::ok();
+  const auto bad = [](std::uint8_t c) { return c >= cost::kInscribed && c != cost::kUnknown; };
+  const std::uint8_t start = costmap.cost_at(band_[0].x, band_[0].y);
+  bool leaving = bad(start);
+  const auto blocked = [&](double x, double y) {
+    const std::uint8_t c = costmap.cost_at(x, y);
+    if (!bad(c)) {
+      leaving = false;
+      return -1;
+    }
+    return leaving && c <= start ? -1 : static_cast<int>(c);
+  };
   const int n = std::min(static_cast<int>(band_.size()), settings_.feasibility_check_poses);
-  for (int i = 0; i < n; ++i) {
+  const double step = std::max(0.5 * costmap.resolution(), 1e-3);
+  for (int i = 1; i < n; ++i) {
+    const Knot& a = band_[static_cast<std::size_t>(i - 1)];
     const Knot& k = band_[static_cast<std::size_t>(i)];
-    const std::uint8_t c = costmap.cost_at(k.x, k.y);
-    if (c >= cost::kInscribed && c != cost::kUnknown) {
-      return Status::no_solution(fmt::format("trajectory not feasible: pose {} at ({:.2f}, {:.2f}) is in collision (cost {})",
-                                             i, k.x, k.y, c));
+    const double length = planar_norm(k.x - a.x, k.y - a.y);
+    const int samples = std::min(static_cast<int>(std::ceil(length / step)), 100000);
+    for (int j = 1; j <= std::max(samples, 1); ++j) {
+      const double f = samples > 0 ? static_cast<double>(j) / samples : 1.0;
+      const double x = a.x + f * (k.x - a.x);
+      const double y = a.y + f * (k.y - a.y);
+      if (const int c = blocked(x, y); c >= 0) {
+        return Status::no_solution(fmt::format(
+            "trajectory not feasible: pose {} at ({:.2f}, {:.2f}) is in collision (cost {})", i, x, y, c));
+      }
     }
   }
   return Status::ok();

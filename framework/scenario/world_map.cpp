@@ -46,9 +46,14 @@ Status rasterise(const Geometry& g, Costmap& out) {
   if (!(g.resolution > 0.0) || !(g.max.x > g.min.x) || !(g.max.y > g.min.y)) {
     return Status::invalid("geometry: bounds must have min < max and the resolution must be > 0");
   }
-  // One cell of wall ring outside the bounds on every side: the free floor is exactly `bounds`.
-  const double nx = std::ceil((g.max.x - g.min.x) / g.resolution - 1e-9) + 2.0;
-  const double ny = std::ceil((g.max.y - g.min.y) / g.resolution - 1e-9) + 2.0;
+  // A wall ring kEnclosure thick outside the bounds on every side: the free floor is exactly `bounds`.
+  // A ring one cell thin let a band optimised against point obstacles slip through it into the
+  // unknown space beyond the map (the nearest obstacle of a knot past the wall is the wall behind it),
+  // and the robot followed; a building's walls are thicker than the robot's reach anyway.
+  constexpr double kEnclosure = 1.0;  // m
+  const double ring = std::max(1.0, std::ceil(kEnclosure / g.resolution - 1e-9));
+  const double nx = std::ceil((g.max.x - g.min.x) / g.resolution - 1e-9) + 2.0 * ring;
+  const double ny = std::ceil((g.max.y - g.min.y) / g.resolution - 1e-9) + 2.0 * ring;
   if (nx * ny > kMaxCells) {
     return Status::invalid(
         fmt::format("geometry: {:.0f} x {:.0f} cells at resolution {} m is too large (at most {:.0f} "
@@ -59,8 +64,8 @@ Status rasterise(const Geometry& g, Costmap& out) {
   geometry.size_x = static_cast<unsigned>(nx);
   geometry.size_y = static_cast<unsigned>(ny);
   geometry.resolution = g.resolution;
-  geometry.origin_x = g.min.x - g.resolution;
-  geometry.origin_y = g.min.y - g.resolution;
+  geometry.origin_x = g.min.x - ring * g.resolution;
+  geometry.origin_y = g.min.y - ring * g.resolution;
   out.resize(geometry, cost::kFree);
 
   // The enclosure: every cell whose centre is not inside the closed bounds.

@@ -191,7 +191,13 @@ TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
   EXPECT_NE(r.out.find("success            yes"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("DualBand at"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("Backoff at"), std::string::npos) << r.out;
+  // The pillar corridor is solved in DualBand (one of them waits in a bay) where the baseline deadlocks.
   r = run_hanav("run " + kSource + "/configs/scenarios/pillar_corridor.yaml --pipeline " + kSource + "/configs/pipelines/cohan.yaml");
+  EXPECT_NE(r.out.find("success            yes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("collisions         0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DualBand at"), std::string::npos) << r.out;
+  // A human insisting in the narrow corridor: DualBand, VelObs, Backoff in this order.
+  r = run_hanav("run " + kSource + "/tests/scenarios/cohan/cohan_narrow_corridor_insisting.yaml");
   const std::size_t dual = r.out.find("DualBand at"), velobs = r.out.find("VelObs at"), backoff = r.out.find("Backoff at");
   ASSERT_NE(dual, std::string::npos) << r.out;
   ASSERT_NE(velobs, std::string::npos) << r.out;

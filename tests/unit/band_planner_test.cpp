@@ -469,6 +469,23 @@ TEST_F(BandPlannerTest, InfeasibleFirstPosesGiveZeroCommand) {
   EXPECT_EQ(r.command.vx, 0.0);
 }
 
+TEST_F(BandPlannerTest, ARobotStandingOnAnInscribedCellMayPlanAwayFromIt) {
+  // The robot's own pose is not tested (it is where it is): only the poses ahead and the segments
+  // between them. Here everything ahead is free.
+  hanav::Costmap costmap(hanav::GridGeometry{100, 40, 0.05, -0.5, -1.0});
+  int mx = 0, my = 0;
+  ASSERT_TRUE(costmap.world_to_map(0.0, 0.0, mx, my));
+  costmap.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kInscribed);
+  opt::PlanRequest request;
+  const hanav::Path path = straight_path(3.0);
+  request.goal = path.back();
+  request.global_path = &path;
+  request.costmap = &costmap;
+  const opt::PlanResult r = planner_.plan(request);
+  EXPECT_TRUE(r.status) << r.status.message();
+  EXPECT_GT(r.command.vx, 0.0);
+}
+
 TEST_F(BandPlannerTest, ATermWithoutAConstraintFormCannotBeAConstraint) {
   hf::PluginPtr<hanav::Solver> solver;
   ASSERT_TRUE(registry_.create<hanav::Solver>("ipopt", solver));

@@ -50,11 +50,13 @@ sc::Geometry known_geometry() {
 TEST(WorldCostmap, RasterisesWallsBoxesCirclesAndTheEnclosure) {
   hanav::Costmap map;
   ASSERT_TRUE(sc::world_costmap(geometry_world(known_geometry()), map));
-  // The floor is exactly the bounds: one ring of wall cells outside them.
-  EXPECT_EQ(map.size_x(), 42u);
-  EXPECT_EQ(map.size_y(), 22u);
-  EXPECT_DOUBLE_EQ(map.geometry().origin_x, -0.1);
+  // The floor is exactly the bounds: a ring of wall cells 1 m thick outside them.
+  EXPECT_EQ(map.size_x(), 60u);
+  EXPECT_EQ(map.size_y(), 40u);
+  EXPECT_DOUBLE_EQ(map.geometry().origin_x, -1.0);
   EXPECT_EQ(map.cost_at(-0.05, 1.0), kLethal);
+  EXPECT_EQ(map.cost_at(-0.95, 1.0), kLethal);
+  EXPECT_EQ(map.cost_at(4.95, 2.95), kLethal);
   EXPECT_EQ(map.cost_at(0.05, 1.0), kFree);
   EXPECT_EQ(map.cost_at(3.95, 0.35), kFree);
   EXPECT_EQ(map.cost_at(4.05, 0.35), kLethal);
@@ -88,7 +90,7 @@ TEST(WorldCostmap, BoundsThatAreNoMultipleOfTheResolution) {
   g.resolution = 0.1;
   hanav::Costmap map;
   ASSERT_TRUE(sc::world_costmap(geometry_world(g), map));
-  EXPECT_EQ(map.size_x(), 13u);
+  EXPECT_EQ(map.size_x(), 31u);  // 11 cells of floor and a 10-cell ring on either side
   EXPECT_EQ(map.cost_at(0.95, 0.5), kFree);
   EXPECT_EQ(map.cost_at(1.05, 0.5), kLethal);  // centre beyond max.x
 }

@@ -216,6 +216,10 @@ Vector2 SocialForceWalker::force(const HumanWorldView& world, const HumanTrack& 
     if (dot(dx, dx) <= range2) {
       if (interactions.robot == RobotInteraction::kFull)
         f += social_force(x, v, self.radius, xr, robot_map_velocity(world.robot), world.robot_radius, p_);
+      const double centre_distance = dx.norm();
+      const double gap = centre_distance - world.robot_radius - self.radius;
+      if (interactions.robot_body && centre_distance > 1e-9 && gap < p_.obstacle_range)
+        f += (-p_.obstacle_weight * std::exp(-std::max(gap, 0.0) / p_.obstacle_sigma) / centre_distance) * dx;
       f += contact_force(x, self.radius, xr, world.robot_radius, stiffness);
     }
   }

@@ -112,6 +112,11 @@ enum class RobotInteraction : std::uint8_t { kFull, kContactOnly, kNone };
 struct Interactions {
   RobotInteraction robot = RobotInteraction::kFull;
   int contact_only_human = -1;  // a human id (ids are positive): social force off, contact force on
+  // Unless robot == kNone: the robot's body also repels like a wall (w_obst · exp(−(d − r_robot − r) / σ),
+  // away from its centre, within obstacle_range of its surface). The social force fades beside an agent
+  // (θ → 90°) and is off with kContactOnly, so a walker pushed by a wall towards a standing robot, or
+  // stopping late behind it, would otherwise graze it.
+  bool robot_body = false;
 };
 
 class SocialForceWalker {

@@ -120,6 +120,9 @@ ParamSchema ConflictAwareModel::schema() {
   s.add(ParamSpec::boolean("replan_around", true)
             .doc("while an agent blocks it, it also plans around that agent and takes the detour when it is "
                  "short enough (InHuS's LONGER sub-state)"));
+  s.add(ParamSpec::boolean("avoid_robot_body", true)
+            .doc("walking past the robot (not waiting for it), its body repels like a wall, so the human "
+                 "keeps clear of it beside as well as ahead (ours: InHuS's human plans with its own CoHAN)"));
   s.add(ParamSpec::real("detour_absolute", 1.0)
             .unit("m")
             .range(0.0, 1000.0)
@@ -178,6 +181,7 @@ Status ConflictAwareModel::configure(const Params& params, PluginHost& /*host*/)
   harass_replan_period_ = params.real("harass_replan_period");
   path_clearance_ = params.real("path_clearance");
   replan_around_ = params.boolean("replan_around");
+  avoid_robot_body_ = params.boolean("avoid_robot_body");
   detour_absolute_ = params.real("detour_absolute");
   detour_ratio_ = params.real("detour_ratio");
   if (!(replan_period_ > 0.0) || !(harass_replan_period_ > 0.0))
@@ -238,8 +242,18 @@ void ConflictAwareModel::plan_to(const HumanWorldView& world, const HumanTrack& 
     Status planned = world.planner->plan(clearance_.costmap(), self.pose, goal, tracking_.path(), nullptr);
     if (!planned) planned = world.planner->plan(*world.map, self.pose, goal, tracking_.path(), nullptr);
     if (planned && tracking_.path().size() >= 2) {
-      if (state_ != ConflictState::kIdle && blocker_.found && replan_around_) take_detour(world, self, goal);
       tracking_.restart();
+      if (replan_around_ && attitude_ != Attitude::kNonStop) {
+        // InHuS replans with the blocker whenever its conflict check finds one on the new path, not
+        // only once it has stopped: testing the fresh path here keeps an accepted detour from being
+        // swapped back for the blocked direct path at the next replan (which walked it into the agent).
+        const Blocker on_path = find_blocker(world, self);
+        if (on_path.found) {
+          blocker_ = on_path;
+          take_detour(world, self, goal);
+          tracking_.restart();
+        }
+      }
       return;
     }
   }
@@ -313,6 +327,7 @@ bool ConflictAwareModel::step(const HumanWorldView& world, double dt, HumanTrack
   }
   tracking_.update(x, carrot_distance_ + 1.0);
   Motion motion{tracking_.remaining() <= carrot_distance_ ? target : tracking_.carrot(carrot_distance_), speed_, {}};
+  motion.interactions.robot_body = avoid_robot_body_;
 
   if (attitude_ == Attitude::kStopLook && !looked_) {
     const Vector2 robot = position_of(world.robot.pose);

@@ -1,4 +1,5 @@
 // The parameters of `cohan_modes` (README "Parameters"): schema and configure.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -79,6 +80,12 @@ ParamSchema CohanModesPolicy::schema() {
       S::integer("stuck_nearest_rank", 2)
           .range(1, 64)
           .doc("while backing off, the stuck human is still there while among this many nearest candidates (CoHAN 2)"),
+      S::string("front_reference", "path")
+          .one_of({"path", "heading"})
+          .doc("\"in front of the robot\" (candidates, the backoff's \"passed\" test) is measured along: path = the "
+               "global path's direction at the robot, or while backing off the one it had when the backoff began "
+               "(hanav: a holonomic robot's heading need not point where it goes); heading = the robot's heading, "
+               "while backing off the heading it began with (CoHAN)"),
       S::real("stuck_lost_after", 1.0)
           .unit("s")
           .range(0.0, 1e6)
@@ -93,6 +100,11 @@ ParamSchema CohanModesPolicy::schema() {
           .range(0.0, 100.0)
           .doc("backward offset of the left and right backoff poses"),
       S::real("backoff_behind", 0.5).unit("m").range(0.0, 100.0).doc("backward offset of the behind backoff pose"),
+      S::real("backoff_lateral_min", 0.7)
+          .unit("m")
+          .range(0.0, 100.0)
+          .doc("where backoff_lateral is blocked, nearer side offsets down to this are tried (hanav; [C2] searches "
+               "at 2 r_robot, 0.68 m for the PR2)"),
       S::real("backoff_search_back", 2.0)
           .unit("m")
           .range(0.0, 100.0)
@@ -142,6 +154,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   velobs_predictor_ = params.string("velobs_predictor");
   stuck_nearest_rank_ = integer(params, "stuck_nearest_rank");
   stuck_lost_after_ = params.real("stuck_lost_after");
+  front_from_path_ = params.string("front_reference") == "path";
 
   cohan_modes::StuckOptions& s = stuck_options_;
   s.progress_distance = params.real("progress_distance");
@@ -150,6 +163,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   s.vicinity_distance = params.real("vicinity_distance");
   s.velobs_cycles = integer(params, "velobs_cycles");
   s.lateral = params.real("backoff_lateral");
+  s.lateral_min = std::min(params.real("backoff_lateral_min"), s.lateral);
   s.back = params.real("backoff_back");
   s.behind = params.real("backoff_behind");
   s.search_back = params.real("backoff_search_back");
@@ -164,7 +178,7 @@ Status CohanModesPolicy::configure(const Params& params, PluginHost& host) {
   s.footprint_radius = footprint_radius_;
 
   for (const char* name : {"moving_speed", "still_distance", "forget_after_s", "planning_radius", "progress_distance",
-                           "stuck_time", "vicinity_distance", "backoff_lateral", "backoff_back", "backoff_behind",
+                           "stuck_time", "vicinity_distance", "backoff_lateral", "backoff_lateral_min", "backoff_back", "backoff_behind",
                            "backoff_search_back", "backoff_search_step", "backoff_slide", "stuck_lost_after",
                            "backoff_timeout", "new_goal_distance", "new_goal_angle"})
     if (!std::isfinite(params.real(name))) problem(std::string(name) + " is not finite");

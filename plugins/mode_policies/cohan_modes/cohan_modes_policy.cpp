@@ -39,9 +39,16 @@ Status CohanModesPolicy::assess(const ModeInput& input, ModeDecision& decision) 
 
   // 1–2. Human states, candidates, visibility (mission_spec.md §3.2).
   states_.update(*world);
-  // While backing off, "in front" keeps the heading the robot had when the backoff began: a robot that
-  // turns on its way back has not seen the human pass (CoHAN's robot backs off without turning).
-  const Pose2D viewpoint{robot.x, robot.y, stuck_.backing_off() ? stuck_.start_heading() : robot.theta};
+  // "In front" (front_reference): along the global path, or the robot's heading (CoHAN). While backing
+  // off it keeps the direction the backoff began with: a robot that turns on its way back has not seen
+  // the human pass (CoHAN's robot backs off without turning).
+  double front = robot.theta;
+  if (stuck_.backing_off()) {
+    front = front_from_path_ ? backoff_frame_ : stuck_.start_heading();
+  } else if (front_from_path_) {
+    front = path_direction(input.global_path, robot);
+  }
+  const Pose2D viewpoint{robot.x, robot.y, front};
   mode_policies::collect_candidates(*world, viewpoint, planning_radius_, footprint_radius_, placements_, candidates_);
   assess_visibility(*world, input.costmap);
 

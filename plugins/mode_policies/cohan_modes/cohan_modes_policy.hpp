@@ -66,6 +66,7 @@ class CohanModesPolicy final : public ModePolicy {
   int max_bands_ = 2;
   int stuck_nearest_rank_ = 2;
   double stuck_lost_after_ = 1.0;  // s
+  bool front_from_path_ = true;    // front_reference: path (else heading)
   double stuck_seen_ = 0.0;        // when the stuck human was last tracked
   double backoff_frame_ = 0.0;     // rad: "forward" of the backoff offsets (path_direction)
   std::string dual_band_predictor_ = "behind";

@@ -102,13 +102,16 @@ void StuckBackoff::seek_pose(const Costmap* map, const Pose2D& robot, double tow
   const double farthest = std::max(options_.back, options_.search_back);
   const double step = options_.search_step > 0.0 ? options_.search_step : farthest - options_.back + 1.0;
   for (double back = options_.back; back <= farthest + 1e-9; back += step) {
-    for (const auto& [side, left] : {std::pair{BackoffSide::kLeft, options_.lateral},
-                                     std::pair{BackoffSide::kRight, -options_.lateral}}) {
+    for (const auto& [side, out] : {std::pair{BackoffSide::kLeft, 1.0}, std::pair{BackoffSide::kRight, -1.0}}) {
+      // hanav: where the full lateral offset is blocked (a wall near), nearer ones down to
+      // `lateral_min` ([C2] searches at 2 r_robot).
+      double left = out * options_.lateral;
+      while (!pose_free(*map, offset(-back, left)) && std::abs(left) - kSlideStep >= options_.lateral_min - 1e-9)
+        left -= out * kSlideStep;
       const Pose2D pose = offset(-back, left);
       if (pose_free(*map, pose)) {
         // hanav: as far to that side as stays free, up to `slide` more, to leave the human the most room.
         pose_ = pose;
-        const double out = left > 0.0 ? 1.0 : -1.0;
         for (double more = kSlideStep; more <= options_.slide + 1e-9; more += kSlideStep) {
           const Pose2D further = offset(-back, left + out * more);
           if (!pose_free(*map, further)) break;

@@ -1,7 +1,7 @@
 # CoHAN behaviour test (issue #10): configs/scenarios/narrow_corridor.yaml with the cohan pipeline: the
 # robot gives the 1.1 m corridor to the InHuS-like human and completes with no contact. The issue asks
-# for DualBand -> VelObs -> Backoff here; today the robot already retreats in DualBand (the human band
-# pushes it back), so only that is claimed.
+# for DualBand -> VelObs -> Backoff with an insisting human: that is cohan_narrow_corridor_insisting.yaml;
+# here the robot meets the human early and retreats in DualBand (the human band pushes it back).
 hanav_scenario: 1
 name: cohan_narrow_corridor
 description: Robot and human meet in a 1.1 m corridor; the robot must back off and let the human pass.

@@ -164,6 +164,33 @@ TEST(ConflictAwareModel, ByDefaultItWalksAroundARobotWhenTheDetourIsShort) {
   EXPECT_FALSE(scene.model->stepping_aside());
 }
 
+// A 2 m corridor (y in [0, 2]) with the robot standing close to its lower wall (y 0.45): there is room
+// to pass above it, where the upper wall's force pushes the walker down towards the robot.
+double closest_gap_passing_a_standing_robot(bool avoid_robot_body) {
+  Costmap map = hanav::testing::open_map(20, 3);
+  map.fill(cost::kLethal);
+  carve(map, 0.0, 0.0, 20.0, 2.0);
+  HumanSim sim(map);
+  GridPlanner planner;
+  sim.planner = &planner;
+  sim.robot.pose = {10.0, 0.45, 0.0};
+  sim.robot_radius = 0.34;
+  sim.add<ConflictAwareModel>(walker(1, {18.0, 1.2, std::numbers::pi}, {2.0, 1.2}, 1.0),
+                              {{"avoid_robot_body", avoid_robot_body}}, 1);
+  double min_gap = 1e9;
+  sim.on_step = [&](HumanSim& s) {
+    min_gap = std::min(min_gap, hanav::distance(s.tracks[0].pose, s.robot.pose) - 0.3 - s.robot_radius);
+  };
+  if (!sim.run(25.0)) return -1e9;
+  return min_gap;
+}
+
+TEST(ConflictAwareModel, WalkingPastAStandingRobotItKeepsClearOfItsBody) {
+  const double gap = closest_gap_passing_a_standing_robot(true);
+  EXPECT_GT(gap, 0.1) << "the robot's body repels like a wall";
+  EXPECT_LT(closest_gap_passing_a_standing_robot(false), gap) << "without it the wall pushes the walker nearer";
+}
+
 TEST(ConflictAwareModel, NoDetourWhenItIsTooLong) {
   CorridorScene scene({{"detour_absolute", 0.0}, {"detour_ratio", 1.0}});  // no detour is short enough
   ASSERT_TRUE(scene.sim.run(20.0));

@@ -2,6 +2,9 @@
 // bands (§3.3 B5).
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <string>
+
 #include <cstdint>
 
 #include "modes_fixture.hpp"
@@ -65,6 +68,21 @@ TEST(CohanModesStates, RepeatedObservationsDoNotCount) {
   s.input.world = &s.world;
   for (int k = 0; k < 10; ++k) ASSERT_TRUE(s.policy.assess(s.input, s.decision));
   EXPECT_EQ(s.state(1), HumanState::kMoving);
+}
+
+TEST(CohanModesCandidates, InFrontIsAlongTheGlobalPathByDefaultAndAlongTheHeadingWithHeading) {
+  // The robot faces away (-x) from a walking human 3 m along its global path (+x): a holonomic
+  // robot's heading need not point where it goes.
+  const hanav::Path path{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, {8.0, 0.0, 0.0}};
+  for (const bool along_path : {true, false}) {
+    Scene s({{"front_reference", std::string(along_path ? "path" : "heading")}});
+    s.world.robot.pose = {0.0, 0.0, std::numbers::pi};
+    s.input.global_path = &path;
+    s.human(1, 3.0, 0.0, -0.5, 0.0);
+    s.steps(3);
+    EXPECT_EQ(s.decision.mode, along_path ? PlanningMode::kDualBand : PlanningMode::kSingleBand) << s.decision.reason;
+    EXPECT_EQ(s.banded(1), along_path);
+  }
 }
 
 TEST(CohanModesVisibility, AHumanBehindAWallIsACandidateButNotVisibleNorBanded) {

@@ -59,9 +59,27 @@ TEST(CohanModesStuck, WithTheLeftBlockedTheRobotBacksOffToTheRight) {
   EXPECT_TRUE(s.reason_has("right")) << s.decision.reason;
 }
 
+TEST(CohanModesStuck, AWallNearTheFullSideOffsetBringsThePoseNearerDownToLateralMin) {
+  // A wall from y = 1.2 up: the footprint (0.34 m) at the full 1.0 m offset touches it, so the left
+  // pose comes nearer, in 5 cm steps, until free; with lateral_min 1.0 the left is out and it goes right.
+  Scene s({{"backoff_slide", 0.0}});
+  s.wall(-1.0, 0.8, 1.2, 1.6);
+  stuck_until_backoff(s);
+  ASSERT_TRUE(s.decision.goal_override.has_value());
+  EXPECT_NEAR(s.decision.goal_override->x, -0.2, 1e-9);
+  EXPECT_GE(s.decision.goal_override->y, 0.7 - 1e-9);
+  EXPECT_LE(s.decision.goal_override->y, 0.9 + 1e-9);
+  EXPECT_TRUE(s.reason_has("left")) << s.decision.reason;
+
+  Scene fixed({{"backoff_slide", 0.0}, {"backoff_lateral_min", 1.0}});
+  fixed.wall(-1.0, 0.8, 1.2, 1.6);
+  stuck_until_backoff(fixed);
+  expect_pose(fixed.decision.goal_override, -0.2, -1.0);
+}
+
 TEST(CohanModesStuck, ALethalCellInTheFootprintDiscRulesAPoseOutUnlessDisabled) {
   for (const bool check : {true, false}) {
-    Scene s({{"backoff_check_footprint", check}, {"backoff_slide", 0.0}});
+    Scene s({{"backoff_check_footprint", check}, {"backoff_slide", 0.0}, {"backoff_lateral_min", 1.0}});
     int mx = 0;
     int my = 0;
     ASSERT_TRUE(s.map.world_to_map(-0.2, 1.25, mx, my));  // 0.25 m from the left pose
