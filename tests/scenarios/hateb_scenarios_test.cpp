@@ -206,4 +206,34 @@ TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
   EXPECT_LT(velobs, backoff);
 }
 
+// The CoHAN bad-input behaviour tests (tests/scenarios/cohan/cohan_bad_*.yaml; their expect blocks
+// run as scenario_cohan_bad_*): in each, every command stays within the pr2 profile's limits, every
+// cycle is in one of the four modes, and the run ends with an end line in events.csv.
+TEST(CohanBadInput, CommandsStayWithinTheLimitsTheModeIsDefinedAndTheRunEnds) {
+  constexpr double kVx = 0.7, kVxBack = 0.4, kVy = 0.7, kOmega = 1.2, kEps = 1e-9;  // configs/robots/pr2.yaml
+  for (const char* name : {"human_on_goal", "goal_in_obstacle", "human_in_footprint", "tracker_stops", "backoff_blocked"}) {
+    const fs::path out = fs::path(::testing::TempDir()) / (std::string("cohan_bad_") + name);
+    fs::remove_all(out);
+    const auto r = run_hanav("run " + kSource + "/tests/scenarios/cohan/cohan_bad_" + name + ".yaml --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << name << "\n" << r.out;
+    std::ifstream steps(out / "steps.csv");
+    std::string line;
+    std::getline(steps, line);  // t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode
+    int rows = 0;
+    while (std::getline(steps, line)) {
+      std::stringstream row(line);
+      std::string cell[11];
+      for (std::string& c : cell) std::getline(row, c, ',');
+      const double vx = std::stod(cell[7]), vy = std::stod(cell[8]), omega = std::stod(cell[9]);
+      ASSERT_TRUE(vx <= kVx + kEps && vx >= -kVxBack - kEps && std::abs(vy) <= kVy + kEps && std::abs(omega) <= kOmega + kEps)
+          << name << ": " << line;
+      ASSERT_TRUE(cell[10] == "SingleBand" || cell[10] == "DualBand" || cell[10] == "VelObs" || cell[10] == "Backoff")
+          << name << ": " << line;
+      ++rows;
+    }
+    EXPECT_GT(rows, 100) << name;
+    EXPECT_NE(read_file(out / "events.csv").find(",end,,"), std::string::npos) << name;
+  }
+}
+
 }  // namespace

@@ -46,6 +46,10 @@ void add_social_force_parameters(ParamSchema& schema) {
                  .unit("m")
                  .range(0.0, 10.0)
                  .doc("walls are searched within this distance of the centre (local scan of the map)"));
+  schema.add(ParamSpec::boolean("avoid_robot_body", true)
+                 .doc("the robot's body repels like a wall, w_obst exp(-gap / sigma) within obstacle_range of it, "
+                      "unless the model ignores the robot (ours: the social force fades beside an agent, and humans "
+                      "walked into a robot standing or backing away)"));
   schema.add(ParamSpec::integer("wall_cost", cost::kLethal)
                  .range(1, 255)
                  .doc("map cells with this cost or more are walls (254 lethal; 255 unknown counts too)"));
@@ -76,6 +80,7 @@ Status read_social_force_parameters(const Params& params, const char* plugin, So
   p.obstacle_weight = params.real("obstacle_weight");
   p.obstacle_sigma = params.real("obstacle_sigma");
   p.obstacle_range = params.real("obstacle_range");
+  p.robot_body = params.boolean("avoid_robot_body");
   p.wall_cost = static_cast<int>(params.integer("wall_cost"));
   p.contact_stiffness = params.real("contact_stiffness");
   p.max_speed_factor = params.real("max_speed_factor");
@@ -218,7 +223,7 @@ Vector2 SocialForceWalker::force(const HumanWorldView& world, const HumanTrack& 
         f += social_force(x, v, self.radius, xr, robot_map_velocity(world.robot), world.robot_radius, p_);
       const double centre_distance = dx.norm();
       const double gap = centre_distance - world.robot_radius - self.radius;
-      if (interactions.robot_body && centre_distance > 1e-9 && gap < p_.obstacle_range)
+      if (p_.robot_body && centre_distance > 1e-9 && gap < p_.obstacle_range)
         f += (-p_.obstacle_weight * std::exp(-std::max(gap, 0.0) / p_.obstacle_sigma) / centre_distance) * dx;
       f += contact_force(x, self.radius, xr, world.robot_radius, stiffness);
     }

@@ -17,6 +17,12 @@
 //             an agent, θ → 90°, so without it a walker aiming past a standing body can graze it);
 //   wall      f_wall = w_obst · exp(−(d_w − r) / σ) · unit(x − p_w), p_w the nearest point of the
 //             nearest wall cell within `obstacle_range`, d_w = ‖x − p_w‖ (lightsfm's map obstacle).
+//   robot     with `avoid_robot_body` (ours, on by default) the robot's body repels the same way,
+//             w_obst · exp(−max(0, ‖x − x_r‖ − r_r − r) / σ) · unit(x − x_r) within `obstacle_range`
+//             of its surface, unless the model ignores the robot (kNone). The social force fades
+//             beside an agent (θ → 90°) and is off with kContactOnly, so without it humans walked
+//             into a robot that stood or backed away, and a walker pushed by a wall towards a robot
+//             waiting in a bay grazed it.
 //
 // d is the centre distance corrected for body size, d = max(0, ‖x_j − x‖ − (r + r_j − 2 r_ref)):
 // exactly the paper's centre distance for two people of the reference radius (0.3 m), and an
@@ -67,6 +73,7 @@ struct SocialForceParameters {
   double obstacle_weight = 10.0;      // m/s²
   double obstacle_sigma = 0.2;        // σ, m
   double obstacle_range = 1.0;        // m, walls searched within this distance of the centre
+  bool robot_body = true;             // avoid_robot_body: the robot's body repels like a wall (below)
   int wall_cost = cost::kLethal;      // cells with this cost or more are walls
   double contact_stiffness = 1500.0;  // k_c, 1/s² (per metre of overlap), limited to 1/dt²
   double max_speed_factor = 1.3;      // speed cap = factor · v0
@@ -112,11 +119,6 @@ enum class RobotInteraction : std::uint8_t { kFull, kContactOnly, kNone };
 struct Interactions {
   RobotInteraction robot = RobotInteraction::kFull;
   int contact_only_human = -1;  // a human id (ids are positive): social force off, contact force on
-  // Unless robot == kNone: the robot's body also repels like a wall (w_obst · exp(−(d − r_robot − r) / σ),
-  // away from its centre, within obstacle_range of its surface). The social force fades beside an agent
-  // (θ → 90°) and is off with kContactOnly, so a walker pushed by a wall towards a standing robot, or
-  // stopping late behind it, would otherwise graze it.
-  bool robot_body = false;
 };
 
 class SocialForceWalker {

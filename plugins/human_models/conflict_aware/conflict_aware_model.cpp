@@ -120,9 +120,6 @@ ParamSchema ConflictAwareModel::schema() {
   s.add(ParamSpec::boolean("replan_around", true)
             .doc("while an agent blocks it, it also plans around that agent and takes the detour when it is "
                  "short enough (InHuS's LONGER sub-state)"));
-  s.add(ParamSpec::boolean("avoid_robot_body", true)
-            .doc("walking past the robot (not waiting for it), its body repels like a wall, so the human "
-                 "keeps clear of it beside as well as ahead (ours: InHuS's human plans with its own CoHAN)"));
   s.add(ParamSpec::real("detour_absolute", 1.0)
             .unit("m")
             .range(0.0, 1000.0)
@@ -181,7 +178,6 @@ Status ConflictAwareModel::configure(const Params& params, PluginHost& /*host*/)
   harass_replan_period_ = params.real("harass_replan_period");
   path_clearance_ = params.real("path_clearance");
   replan_around_ = params.boolean("replan_around");
-  avoid_robot_body_ = params.boolean("avoid_robot_body");
   detour_absolute_ = params.real("detour_absolute");
   detour_ratio_ = params.real("detour_ratio");
   if (!(replan_period_ > 0.0) || !(harass_replan_period_ > 0.0))
@@ -327,7 +323,6 @@ bool ConflictAwareModel::step(const HumanWorldView& world, double dt, HumanTrack
   }
   tracking_.update(x, carrot_distance_ + 1.0);
   Motion motion{tracking_.remaining() <= carrot_distance_ ? target : tracking_.carrot(carrot_distance_), speed_, {}};
-  motion.interactions.robot_body = avoid_robot_body_;
 
   if (attitude_ == Attitude::kStopLook && !looked_) {
     const Vector2 robot = position_of(world.robot.pose);

@@ -126,7 +126,6 @@ class ConflictAwareModel final : public HumanModel {
   double harass_replan_period_ = 0.2;
   double path_clearance_ = 0.5;
   bool replan_around_ = true;
-  bool avoid_robot_body_ = true;
   double detour_absolute_ = 1.0;
   double detour_ratio_ = 1.3;
   bool configured_ = false;

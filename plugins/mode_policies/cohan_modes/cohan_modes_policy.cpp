@@ -212,8 +212,10 @@ void CohanModesPolicy::choose_bands(const WorldSnapshot& world, bool fired, Mode
 
 void CohanModesPolicy::write_backoff(const WorldSnapshot& world, const Costmap* costmap, ModeDecision& decision) {
   // Backoff: no bands (§3.3 B7), the backoff pose as goal, success not reported (goal_ctrl = false).
+  // With no pose free it waits where the backoff began: planning on to the real goal would drive it
+  // into the human it waits for, whom Backoff does not plan around.
   decision.mode = PlanningMode::kBackoff;
-  decision.goal_override = stuck_.pose();
+  decision.goal_override = stuck_.pose() ? stuck_.pose() : std::optional<Pose2D>(stuck_.start_pose());
   decision.goal_reached_reportable = false;
   const double age = stuck_.backoff_age(world.time);
   if (const std::optional<Pose2D>& p = stuck_.pose()) {

@@ -57,6 +57,7 @@ bool StuckBackoff::detect(double now, const NearestHuman* nearest, bool backoff_
     stuck_human_ = nearest->id;
     backoff_start_ = now;
     start_heading_ = last_robot_.theta;
+    start_pose_ = last_robot_;
     goal_at_start_ = goal;
     pose_.reset();
     side_ = BackoffSide::kNone;

@@ -99,6 +99,9 @@ class StuckBackoff {
   [[nodiscard]] double backoff_age(double now) const { return now - backoff_start_; }
   // The robot's heading when the backoff began (the last observed pose's).
   [[nodiscard]] double start_heading() const { return start_heading_; }
+  // Where the robot stood when the backoff began (the last observed pose): the goal while it waits
+  // in place because no backoff pose is free.
+  [[nodiscard]] const Pose2D& start_pose() const { return start_pose_; }
   [[nodiscard]] const std::optional<Pose2D>& pose() const { return pose_; }
   [[nodiscard]] BackoffSide side() const { return side_; }
   [[nodiscard]] const StuckOptions& options() const { return options_; }
@@ -114,6 +117,7 @@ class StuckBackoff {
   int stuck_human_ = -1;
   double backoff_start_ = 0.0;
   double start_heading_ = 0.0;
+  Pose2D start_pose_;
   Pose2D last_robot_;
   std::optional<Pose2D> goal_at_start_;
   std::optional<Pose2D> pose_;

@@ -166,14 +166,20 @@ double robot_gap(double robot_speed, std::initializer_list<hanav::testing::Param
 }
 
 TEST(SocialForceModel, AvoidsTheRobotAsAnotherAgent) {
-  // The social force fades beside an agent (theta -> 90 deg), so a walker aiming just past a
-  // standing robot can graze it; the contact force keeps that to a few centimetres (README).
+  // The robot's body repels like a wall (avoid_robot_body): the walker keeps clear of it. Without
+  // that, the social force fades beside an agent (theta -> 90 deg), so a walker aiming just past a
+  // standing robot grazes it; the contact force keeps that to a few centimetres (README).
   bool finished = false;
-  EXPECT_GT(robot_gap(0.0, {}, finished), -0.05);
+  const double gap = robot_gap(0.0, {}, finished);
+  EXPECT_GT(gap, 0.0) << "no contact";
   EXPECT_TRUE(finished);
-  EXPECT_GT(robot_gap(0.5, {}, finished), -0.05) << "robot driving at the human";
+  EXPECT_GT(robot_gap(0.5, {}, finished), 0.0) << "robot driving at the human";
   EXPECT_TRUE(finished);
-  EXPECT_LT(robot_gap(0.0, {{"social_weight", 0.0}, {"contact_stiffness", 0.0}}, finished), -0.6)
+  const double without_body = robot_gap(0.0, {{"avoid_robot_body", false}}, finished);
+  EXPECT_GT(without_body, -0.05);
+  EXPECT_LT(without_body, gap);
+  EXPECT_LT(robot_gap(0.0, {{"social_weight", 0.0}, {"contact_stiffness", 0.0}, {"avoid_robot_body", false}}, finished),
+            -0.6)
       << "control: without social and contact forces it walks through the robot";
 }
 

@@ -111,7 +111,10 @@ TEST(CohanModesBadInput, ABackoffBlockedOnEverySideWaitsInPlaceAndTimesOut) {
   s.wall(-2.8, 0.2, -1.2, -0.8);   // right
   s.wall(-0.7, -0.45, -0.2, 0.2);  // behind
   to_backoff(s);
-  EXPECT_FALSE(s.decision.goal_override.has_value());
+  // Waiting in place: the goal is where the robot stood (planning on to the real goal would drive it
+  // into the human, whom Backoff does not plan around).
+  ASSERT_TRUE(s.decision.goal_override.has_value());
+  EXPECT_LT(hanav::distance(*s.decision.goal_override, s.world.robot.pose), 1e-9);
   EXPECT_FALSE(s.decision.goal_reached_reportable);
   EXPECT_TRUE(s.reason_has("left, right and behind are blocked, waiting in place for human 1")) << s.decision.reason;
   EXPECT_EQ(s.run_while(PlanningMode::kBackoff, 400), 300);  // 30 s
@@ -128,7 +131,8 @@ TEST(CohanModesBadInput, WithoutACostmapEveryCandidateIsVisibleAndNoBackoffPoseI
   EXPECT_TRUE(s.banded(2));
   s.remove(2);
   to_backoff(s);
-  EXPECT_FALSE(s.decision.goal_override.has_value());
+  ASSERT_TRUE(s.decision.goal_override.has_value());  // waits where it stands
+  EXPECT_LT(hanav::distance(*s.decision.goal_override, s.world.robot.pose), 1e-9);
   EXPECT_TRUE(s.reason_has("no costmap")) << s.decision.reason;
 }
 
