@@ -222,8 +222,12 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   for (const Result& r : results) wall += r.wall_s, simulated += r.simulated_s;
   const std::vector<eval::GroupSummary> groups = eval::aggregate(records);
   const std::string json = eval::summary_json(groups);
+  // The humans every row was measured against, beside the table (the scenario files' models and
+  // parameters with the defaults filled in).
+  std::string humans = "\n## Simulated humans\n\n";
+  for (const LoadedScenario& sc : scenarios) humans += scenario::humans_markdown(sc.scenario);
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
-           {"summary.md", eval::summary_markdown(groups)},
+           {"summary.md", eval::summary_markdown(groups) + humans},
            {"summary.csv", eval::summary_csv(groups)},
            {"summary.json", json},
            {"report.html", eval::report_html(groups, report_runs, "hanav eval")}}) {
@@ -239,7 +243,8 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   }
   fmt::print(stderr, "{:.0f} s simulated in {:.1f} s of run time on {} threads: {:.1f}x real time per run\n", simulated, wall, threads,
              wall > 0.0 ? simulated / wall : 0.0);
-  fmt::print(stderr, "{} runs; summary.md, summary.csv, summary.json and report.html in {}\n", records.size(), out_dir.string());
+  fmt::print(stderr, "{} runs; summary.md (with the simulated humans' models and parameters), summary.csv, summary.json and report.html in {}\n",
+             records.size(), out_dir.string());
   return failures == 0 ? 0 : 2;
 }
 

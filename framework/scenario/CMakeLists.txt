@@ -7,5 +7,6 @@ add_library(hanav_scenario STATIC
   scenario_humans.cpp
   scenario_replay.cpp
   expand_humans.cpp
+  humans_text.cpp
   world_map.cpp)
 target_link_libraries(hanav_scenario PUBLIC hanav_framework)

@@ -168,4 +168,10 @@ bool disc_hits_lethal(const Costmap& grid, double x, double y, double radius);
 // replayed ones (from the file), with ids that do not clash with the listed ones.
 Status expand_humans(const Scenario& scenario, std::uint64_t seed, std::vector<Human>& out);
 
+// A markdown section naming every simulated human of the scenario: model, desired speed, radius and
+// every model parameter with the defaults filled in (the crowd's and the replay's too), and the
+// tracker's perception settings, so that a table of results can be read with the humans it was
+// measured against (`hanav eval` appends it to summary.md).
+std::string humans_markdown(const Scenario& scenario);
+
 }  // namespace hanav::framework::scenario

@@ -108,7 +108,14 @@ TEST(EvalCommand, RepetitionsAndPipelinesMakeOneRecordEachWithTheMetricKeys) {
   EXPECT_NE(html.find("runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);  // opens with no network
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  EXPECT_NE(read(out / "summary.md").find("| Scenario | Pipeline | Success | Collisions | Path Length (m)"), std::string::npos);
+  const std::string summary = read(out / "summary.md");
+  EXPECT_NE(summary.find("| Scenario | Pipeline | Success | Collisions | Path Length (m)"), std::string::npos);
+  // Beside the table: the humans it was measured against, model and parameters (defaults filled in).
+  const std::size_t humans = summary.find("## Simulated humans");
+  ASSERT_NE(humans, std::string::npos) << summary;
+  EXPECT_NE(summary.find("### open_space_crossing", humans), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| 1 | scripted |", humans), std::string::npos) << summary;
+  EXPECT_NE(summary.find("Tracker: field of view", humans), std::string::npos) << summary;
 }
 
 }  // namespace
