@@ -130,7 +130,7 @@ Vector2 contact_force(Vector2 position, double radius, Vector2 other_position, d
   return (stiffness * overlap / centre_distance) * offset;
 }
 
-WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int wall_cost) {
+WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int wall_cost, Vector2 away_from) {
   WallProbe probe;
   const double resolution = map.resolution();
   if (map.size_x() == 0 || map.size_y() == 0 || !(resolution > 0.0) || !(range > 0.0)) return probe;
@@ -143,6 +143,7 @@ WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int w
   const int min_y = cell(position.y - range, g.origin_y, g.size_y);
   const int max_y = cell(position.y + range, g.origin_y, g.size_y);
   const std::uint8_t* cells = map.cells().data();
+  const bool filtered = away_from.x != 0.0 || away_from.y != 0.0;
   double best = range;
   Vector2 best_point;
   for (int my = min_y; my <= max_y; ++my) {
@@ -156,6 +157,7 @@ WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int w
       const double x0 = g.origin_x + mx * resolution;
       const double nx = std::clamp(position.x, x0, x0 + resolution);
       const double dist = planar_norm(position.x - nx, dy);
+      if (filtered && (nx - position.x) * away_from.x + (ny - position.y) * away_from.y >= 0.0) continue;
       if (dist < best || (!probe.found && dist <= best)) {
         best = dist;
         best_point = {nx, ny};
@@ -229,9 +231,19 @@ Vector2 SocialForceWalker::force(const HumanWorldView& world, const HumanTrack& 
     }
   }
   if (world.map != nullptr && p_.obstacle_weight > 0.0) {
+    // The nearest wall, and the nearest one on the other side of it (ours): between two walls (a
+    // corridor, a door) the forces balance; with the nearest alone the push flipped from one wall to
+    // the other at the centre line, and a human standing in a 1.1 m corridor chattered sideways at
+    // ±0.15 m/s (which a tracker reads as walking).
     const WallProbe wall = nearest_wall(*world.map, x, p_.obstacle_range, p_.wall_cost);
-    if (wall.found)
+    if (wall.found) {
       f += (p_.obstacle_weight * std::exp(-(wall.distance - self.radius) / p_.obstacle_sigma)) * wall.away;
+      const WallProbe other = wall.away.norm() > 0.0
+                                  ? nearest_wall(*world.map, x, p_.obstacle_range, p_.wall_cost, -1.0 * wall.away)
+                                  : WallProbe{};
+      if (other.found)
+        f += (p_.obstacle_weight * std::exp(-(other.distance - self.radius) / p_.obstacle_sigma)) * other.away;
+    }
   }
   if (p_.fluctuation > 0.0) {
     const double fx = random_.normal(0.0, p_.fluctuation);

@@ -16,7 +16,9 @@
 //             limited to 1/dt² so that the explicit step stays stable (the social force fades beside
 //             an agent, θ → 90°, so without it a walker aiming past a standing body can graze it);
 //   wall      f_wall = w_obst · exp(−(d_w − r) / σ) · unit(x − p_w), p_w the nearest point of the
-//             nearest wall cell within `obstacle_range`, d_w = ‖x − p_w‖ (lightsfm's map obstacle).
+//             nearest wall cell within `obstacle_range`, d_w = ‖x − p_w‖ (lightsfm's map obstacle),
+//             plus the same for the nearest wall on the other side, (q − x)·(p_w − x) < 0 (ours:
+//             between two walls the forces balance instead of flipping at the centre line).
 //   robot     with `avoid_robot_body` (ours, on by default) the robot's body repels the same way,
 //             w_obst · exp(−max(0, ‖x − x_r‖ − r_r − r) / σ) · unit(x − x_r) within `obstacle_range`
 //             of its surface, unless the model ignores the robot (kNone). The social force fades
@@ -96,7 +98,9 @@ struct WallProbe {
 };
 // The nearest wall cell (cost >= wall_cost) within `range` of `position`: a local scan of the
 // cells of the square around it, so it costs (2·range/resolution)² reads whatever the map's size.
-WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int wall_cost);
+// With `away_from` non-zero, only wall points q with dot(q − position, away_from) < 0 count (the
+// walls on the other side of a line through `position`).
+WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int wall_cost, Vector2 away_from = {});
 
 // Map-frame velocity of the robot (its twist is body-frame).
 Vector2 robot_map_velocity(const RobotState& robot);
