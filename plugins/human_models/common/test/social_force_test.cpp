@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "human_models/common/goal_sequence.hpp"
 #include "testing/params_from_schema.hpp"
@@ -114,6 +116,41 @@ TEST(NearestWall, CentreInsideAWallCellPushesOut) {
   ASSERT_TRUE(probe.found);
   EXPECT_EQ(probe.distance, 0.0);
   EXPECT_NEAR(probe.away.x, 1.0, 1e-9);
+}
+
+TEST(NearestWall, OnlyThePointsOnTheOtherSideWhenAskedAwayFromADirection) {
+  const hanav::Costmap map = map_with_cell(20, 20);  // the square [2.0, 2.1] x [2.0, 2.1]
+  EXPECT_FALSE(nearest_wall(map, {1.5, 2.05}, 1.0, hanav::cost::kLethal, {1.0, 0.0}).found) << "it lies towards +x";
+  EXPECT_TRUE(nearest_wall(map, {1.5, 2.05}, 1.0, hanav::cost::kLethal, {-1.0, 0.0}).found);
+}
+
+TEST(SocialForceWalker, StandingBetweenTwoWallsItDoesNotChatter) {
+  // A 1.1 m corridor (walls below y 2.45 and above y 3.55) and a walker standing 1 cm off its centre
+  // line: the nearest wall alone flips sides there, and pushed it to and fro at about ±0.15 m/s.
+  hanav::Costmap map(hanav::GridGeometry{120, 120, 0.05, 0.0, 0.0});
+  for (unsigned my = 0; my < map.size_y(); ++my)
+    for (unsigned mx = 0; mx < map.size_x(); ++mx) {
+      const hanav::Point2D c = map.map_to_world(static_cast<int>(mx), static_cast<int>(my));
+      if (c.y < 2.45 || c.y > 3.55) map.set(mx, my, hanav::cost::kLethal);
+    }
+  hanav::plugins::human_models::SocialForceWalker walker;
+  walker.configure(SocialForceParameters{});
+  hanav::HumanTrack self;
+  self.id = 1;
+  self.radius = 0.3;
+  self.pose = {3.0, 3.01, 0.0};
+  std::vector<hanav::HumanTrack> humans{self};
+  hanav::HumanWorldView world;
+  world.map = &map;
+  world.robot.pose = {50.0, 50.0, 0.0};  // out of range
+  double fastest_sideways = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    world.humans = humans;
+    ASSERT_TRUE(walker.step(world, 0.05, {0.0, 0.0}, 1.3, {}, humans[0]));
+    if (k >= 20) fastest_sideways = std::max(fastest_sideways, std::abs(humans[0].velocity.vy));
+  }
+  EXPECT_LT(fastest_sideways, 0.02);
+  EXPECT_NEAR(humans[0].pose.y, 3.0, 0.02);
 }
 
 TEST(RobotVelocity, BodyTwistRotatedIntoTheMapFrame) {
