@@ -246,7 +246,7 @@ Status BandPlanner::check_feasible(const Costmap& costmap) const {
     const Knot& a = band_[static_cast<std::size_t>(i - 1)];
     const Knot& k = band_[static_cast<std::size_t>(i)];
     const double length = planar_norm(k.x - a.x, k.y - a.y);
-    const int samples = std::min(static_cast<int>(std::ceil(length / step)), 100000);
+    const int samples = static_cast<int>(std::min(std::ceil(length / step), 100000.0));  // clamp, then cast
     for (int j = 1; j <= std::max(samples, 1); ++j) {
       const double f = samples > 0 ? static_cast<double>(j) / samples : 1.0;
       const double x = a.x + f * (k.x - a.x);
