@@ -3,7 +3,7 @@
 # (cooperative: it does not step aside). The robot cannot pass: it plans with the human's band
 # (DualBand), makes no progress near the still human (VelObs), backs off out of the corridor and to the
 # side of the room (Backoff), lets the human pass, and completes; no contact, the human reaches its goal.
-# tests/scenarios/cohan/cohan_narrow_corridor_insisting.yaml checks those modes with the cohan pipeline.
+# tests/scenarios/cohan/cohan_narrow_corridor_insisting.yaml is this file with the modes checked (keep them alike).
 # Geometry as configs/scenarios/narrow_corridor.yaml (corridor x 5..14, y 2.45..3.55).
 hanav_scenario: 1
 name: narrow_corridor_insisting
@@ -31,7 +31,7 @@ humans:
     params: {attitude: cooperative}
 
 run:
-  pipeline: ../pipelines/teb_baseline.yaml
+  pipeline: ../pipelines/cohan.yaml     # the demo also runs teb_baseline, which does not complete
   sim_dt: 0.05
   timeout: 90.0
   seed: 1

@@ -224,29 +224,36 @@ Status BandPlanner::check_feasible(const Costmap& costmap) const {
   // inflation layer marks cells closer than the footprint radius as inscribed), and, as TEB does
   // when two poses lie farther apart than the robot's radius, the segments between them are sampled
   // too (here every half cell), so that a band that jumps across a thin wall is refused.
-  // hanav: the robot's own pose (0) is not tested, and on the way out of the cells as bad as the one
-  // it stands on only worse ones are: where it stands is given, and refusing it would hold a robot
-  // that touched an inflated cell still for ever (move_base's recovery behaviours, which get TEB out
-  // of that, are not part of the planner).
+  // hanav: the robot's own pose (0) is not tested (TEB tests poses 0 .. feasibility_check_no_poses;
+  // here 1 .. feasibility_check_poses), and on the way out of bad cells a cell is accepted while the
+  // cost does not rise (lethal only when it stands on lethal): where it stands is given, and refusing
+  // it would hold a robot that touched an inflated cell still for ever (move_base's recovery
+  // behaviours, which get TEB out of that, are not part of the planner).
   if (band_.empty()) return Status::ok();
   const auto bad = [](std::uint8_t c) { return c >= cost::kInscribed && c != cost::kUnknown; };
-  const std::uint8_t start = costmap.cost_at(band_[0].x, band_[0].y);
-  bool leaving = bad(start);
+  std::uint8_t previous = costmap.cost_at(band_[0].x, band_[0].y);
+  bool leaving = bad(previous);
   const auto blocked = [&](double x, double y) {
     const std::uint8_t c = costmap.cost_at(x, y);
     if (!bad(c)) {
       leaving = false;
       return -1;
     }
-    return leaving && c <= start ? -1 : static_cast<int>(c);
+    if (leaving && c <= previous) {
+      previous = c;
+      return -1;
+    }
+    leaving = false;
+    return static_cast<int>(c);
   };
-  const int n = std::min(static_cast<int>(band_.size()), settings_.feasibility_check_poses);
+  const int n = std::min(static_cast<int>(band_.size()), settings_.feasibility_check_poses + 1);
   const double step = std::max(0.5 * costmap.resolution(), 1e-3);
   for (int i = 1; i < n; ++i) {
     const Knot& a = band_[static_cast<std::size_t>(i - 1)];
     const Knot& k = band_[static_cast<std::size_t>(i)];
     const double length = planar_norm(k.x - a.x, k.y - a.y);
-    const int samples = static_cast<int>(std::min(std::ceil(length / step), 100000.0));  // clamp, then cast
+    // Clamped before the cast; `length` is finite (the band was checked for NaN before this check).
+    const int samples = static_cast<int>(std::min(std::ceil(length / step), 100000.0));
     for (int j = 1; j <= std::max(samples, 1); ++j) {
       const double f = samples > 0 ? static_cast<double>(j) / samples : 1.0;
       const double x = a.x + f * (k.x - a.x);

@@ -150,7 +150,7 @@ bool is_scenario_file(const YAML::Node& root);
 
 // The world as a grid of Nav2 costs (0 free, 254 lethal; 255 unknown only from a map file's
 // unknown pixels): the map_server file through sdk::load_map, or the rasterised `geometry:`. A
-// geometry grid covers `bounds` plus a one-cell wall ring outside them (so the free floor is exactly
+// geometry grid covers `bounds` plus a wall ring 1 m thick outside them (so the free floor is exactly
 // `bounds`); a cell is lethal when its centre lies outside the bounds or inside a wall (within
 // thickness / 2 of its segment: round ends), a box or a circle (boundaries included).
 Status world_costmap(const World& world, Costmap& out);

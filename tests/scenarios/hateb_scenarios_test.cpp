@@ -196,14 +196,7 @@ TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
   EXPECT_NE(r.out.find("success            yes"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("collisions         0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("DualBand at"), std::string::npos) << r.out;
-  // A human insisting in the narrow corridor: DualBand, VelObs, Backoff in this order.
-  r = run_hanav("run " + kSource + "/tests/scenarios/cohan/cohan_narrow_corridor_insisting.yaml");
-  const std::size_t dual = r.out.find("DualBand at"), velobs = r.out.find("VelObs at"), backoff = r.out.find("Backoff at");
-  ASSERT_NE(dual, std::string::npos) << r.out;
-  ASSERT_NE(velobs, std::string::npos) << r.out;
-  ASSERT_NE(backoff, std::string::npos) << r.out;
-  EXPECT_LT(dual, velobs);
-  EXPECT_LT(velobs, backoff);
+  // DualBand -> VelObs -> Backoff in this order: scenario_cohan_narrow_corridor_insisting (its expect block).
 }
 
 // The CoHAN bad-input behaviour tests (tests/scenarios/cohan/cohan_bad_*.yaml; their expect blocks

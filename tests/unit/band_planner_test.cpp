@@ -302,6 +302,15 @@ class BandPlannerTest : public ::testing::Test {
     if (extra != nullptr) terms.push_back({"extra", hf::PluginPtr<hanav::Term>(extra), 1.0, false, false});
     ASSERT_TRUE((target != nullptr ? *target : planner_).configure({}, robot, std::move(terms), std::move(solver), "lm"));
   }
+  // A 3 m straight way from the origin over `costmap` (the feasibility tests).
+  opt::PlanResult plan_on(const hanav::Costmap& costmap) {
+    opt::PlanRequest request;
+    const hanav::Path path = straight_path(3.0);
+    request.goal = path.back();
+    request.global_path = &path;
+    request.costmap = &costmap;
+    return planner_.plan(request);
+  }
   opt::PlanResult plan(const hanav::Path& path, hanav::Pose2D robot = {0, 0, 0}) {
     opt::PlanRequest request;
     request.robot.pose = robot;
@@ -458,12 +467,7 @@ TEST_F(BandPlannerTest, InfeasibleFirstPosesGiveZeroCommand) {
   ASSERT_TRUE(costmap.world_to_map(0.3, 0.0, mx, my));
   for (int dx = -3; dx <= 3; ++dx)
     for (int dy = -20; dy < 20; ++dy) costmap.set(static_cast<unsigned>(mx + dx), static_cast<unsigned>(my + dy), hanav::cost::kLethal);
-  opt::PlanRequest request;
-  const hanav::Path path = straight_path(3.0);
-  request.goal = path.back();
-  request.global_path = &path;
-  request.costmap = &costmap;
-  const opt::PlanResult r = planner_.plan(request);
+  const opt::PlanResult r = plan_on(costmap);
   EXPECT_FALSE(r.status);
   EXPECT_NE(r.status.message().find("not feasible"), std::string::npos) << r.status.message();
   EXPECT_EQ(r.command.vx, 0.0);
@@ -476,14 +480,35 @@ TEST_F(BandPlannerTest, ARobotStandingOnAnInscribedCellMayPlanAwayFromIt) {
   int mx = 0, my = 0;
   ASSERT_TRUE(costmap.world_to_map(0.0, 0.0, mx, my));
   costmap.set(static_cast<unsigned>(mx), static_cast<unsigned>(my), hanav::cost::kInscribed);
-  opt::PlanRequest request;
-  const hanav::Path path = straight_path(3.0);
-  request.goal = path.back();
-  request.global_path = &path;
-  request.costmap = &costmap;
-  const opt::PlanResult r = planner_.plan(request);
+  const opt::PlanResult r = plan_on(costmap);
   EXPECT_TRUE(r.status) << r.status.message();
   EXPECT_GT(r.command.vx, 0.0);
+}
+
+TEST_F(BandPlannerTest, AThinWallBetweenTwoPosesIsFoundOnTheSegment) {
+  // One cell (5 cm) of wall across the way at x in [0.30, 0.35): the poses lie about 0.1 m apart and
+  // may straddle it; the segment between them is sampled every half cell.
+  hanav::Costmap costmap(hanav::GridGeometry{100, 40, 0.05, -0.5, -1.0});
+  int mx = 0, my = 0;
+  ASSERT_TRUE(costmap.world_to_map(0.32, 0.0, mx, my));
+  for (int dy = -20; dy < 20; ++dy) costmap.set(static_cast<unsigned>(mx), static_cast<unsigned>(my + dy), hanav::cost::kLethal);
+  const opt::PlanResult r = plan_on(costmap);
+  EXPECT_FALSE(r.status);
+  EXPECT_NE(r.status.message().find("not feasible"), std::string::npos) << r.status.message();
+}
+
+TEST_F(BandPlannerTest, LeavingAnInscribedCellAWorseCellAheadIsStillRefused) {
+  // The robot stands on an inscribed cell; the lethal wall ahead counts (only cells no worse than the
+  // one it leaves are accepted on the way out).
+  hanav::Costmap costmap(hanav::GridGeometry{100, 40, 0.05, -0.5, -1.0});
+  int mx = 0, my = 0;
+  ASSERT_TRUE(costmap.world_to_map(0.0, 0.0, mx, my));
+  for (int dx = 0; dx <= 3; ++dx) costmap.set(static_cast<unsigned>(mx + dx), static_cast<unsigned>(my), hanav::cost::kInscribed);
+  for (int dx = 4; dx <= 8; ++dx)
+    for (int dy = -20; dy < 20; ++dy) costmap.set(static_cast<unsigned>(mx + dx), static_cast<unsigned>(my + dy), hanav::cost::kLethal);
+  const opt::PlanResult r = plan_on(costmap);
+  EXPECT_FALSE(r.status);
+  EXPECT_NE(r.status.message().find("cost 254"), std::string::npos) << r.status.message();
 }
 
 TEST_F(BandPlannerTest, ATermWithoutAConstraintFormCannotBeAConstraint) {

@@ -47,7 +47,8 @@ void add_social_force_parameters(ParamSchema& schema) {
                  .range(0.0, 10.0)
                  .doc("walls are searched within this distance of the centre (local scan of the map)"));
   schema.add(ParamSpec::boolean("avoid_robot_body", true)
-                 .doc("the robot's body repels like a wall, w_obst exp(-gap / sigma) within obstacle_range of it, "
+                 .doc("the robot's body repels like a wall, w_obst exp(-gap / sigma) within obstacle_range of it "
+                      "(and, as every agent force, within interaction_range of its centre), "
                       "unless the model ignores the robot (ours: the social force fades beside an agent, and humans "
                       "walked into a robot standing or backing away)"));
   schema.add(ParamSpec::integer("wall_cost", cost::kLethal)

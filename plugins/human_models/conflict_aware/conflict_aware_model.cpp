@@ -239,7 +239,7 @@ void ConflictAwareModel::plan_to(const HumanWorldView& world, const HumanTrack& 
     if (!planned) planned = world.planner->plan(*world.map, self.pose, goal, tracking_.path(), nullptr);
     if (planned && tracking_.path().size() >= 2) {
       tracking_.restart();
-      if (replan_around_ && attitude_ != Attitude::kNonStop) {
+      if (replan_around_ && attitude_ != Attitude::kNonStop && attitude_ != Attitude::kHarass) {
         // InHuS replans with the blocker whenever its conflict check finds one on the new path, not
         // only once it has stopped: testing the fresh path here keeps an accepted detour from being
         // swapped back for the blocked direct path at the next replan (which walked it into the agent).

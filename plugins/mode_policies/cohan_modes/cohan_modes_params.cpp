@@ -102,7 +102,7 @@ ParamSchema CohanModesPolicy::schema() {
       S::real("backoff_behind", 0.5).unit("m").range(0.0, 100.0).doc("backward offset of the behind backoff pose"),
       S::real("backoff_lateral_min", 0.7)
           .unit("m")
-          .range(0.0, 100.0)
+          .range(0.1, 100.0)
           .doc("where backoff_lateral is blocked, nearer side offsets down to this are tried (hanav; [C2] searches "
                "at 2 r_robot, 0.68 m for the PR2)"),
       S::real("backoff_search_back", 2.0)

@@ -34,7 +34,7 @@ struct StuckOptions {
   double vicinity_distance = 2.5;    // m
   int velobs_cycles = 20;
   double lateral = 1.0;      // m, backoff_lateral
-  double lateral_min = 1.0;  // m, backoff_lateral_min: nearest side offset tried when `lateral` is blocked
+  double lateral_min = 0.7;  // m, backoff_lateral_min: nearest side offset tried when `lateral` is blocked
   double back = 0.2;     // m, backoff_back (of the side poses)
   double behind = 0.5;   // m, backoff_behind
   double behind_reached = 0.15;  // m: a step behind this close is done, the next one is taken

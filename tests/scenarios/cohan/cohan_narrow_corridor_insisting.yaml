@@ -3,7 +3,8 @@
 # (cooperative: it does not step aside). The robot cannot pass: it plans with the human's band
 # (DualBand), makes no progress near the still human (VelObs), backs off out of the corridor and to the
 # side of the room (Backoff), lets the human pass, and completes; no contact, the human reaches its goal.
-# Geometry as configs/scenarios/narrow_corridor.yaml (corridor x 5..14, y 2.45..3.55).
+# Geometry as configs/scenarios/narrow_corridor.yaml (corridor x 5..14, y 2.45..3.55); the demo's
+# configs/scenarios/narrow_corridor_insisting.yaml is this file without the modes (keep them alike).
 hanav_scenario: 1
 name: cohan_narrow_corridor_insisting
 description: The robot is inside a 1.1 m corridor when a human enters and insists; the robot backs off.

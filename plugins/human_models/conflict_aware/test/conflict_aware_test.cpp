@@ -181,7 +181,8 @@ double closest_gap_passing_a_standing_robot(bool avoid_robot_body) {
   sim.on_step = [&](HumanSim& s) {
     min_gap = std::min(min_gap, hanav::distance(s.tracks[0].pose, s.robot.pose) - 0.3 - s.robot_radius);
   };
-  if (!sim.run(25.0)) return -1e9;
+  EXPECT_TRUE(sim.run(25.0));
+  EXPECT_TRUE(sim.model(0).finished()) << "it walked past the robot to its goal";
   return min_gap;
 }
 
