@@ -118,8 +118,8 @@ ParamSchema ConflictAwareModel::schema() {
             .range(0.0, 10.0)
             .doc("paths are planned on the map inflated by the radius, with a cost band this wide beyond it"));
   s.add(ParamSpec::boolean("replan_around", true)
-            .doc("while an agent blocks it, it also plans around that agent and takes the detour when it is "
-                 "short enough (InHuS's LONGER sub-state)"));
+            .doc("when an agent blocks a freshly planned path, it also plans around that agent and takes the "
+                 "detour when it is short enough (InHuS's LONGER sub-state; not non_stop or harass)"));
   s.add(ParamSpec::real("detour_absolute", 1.0)
             .unit("m")
             .range(0.0, 1000.0)
