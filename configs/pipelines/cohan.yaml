@@ -18,7 +18,10 @@ nodes:
     layers:
       - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
       - {plugin: inflation, params: {inflation_radius: 0.6, cost_scaling_factor: 5.0}}
-      - {plugin: human_safety}       # static humans (the policy's marks of the previous cycle)
+      # static humans (the policy's marks of the previous cycle). body: the disc where the robot
+      # would touch one is inscribed (253), so no global path runs through a standing person
+      # (hanav; in CoHAN the Gaussian peaks at 150 and the laser does not see humans).
+      - {plugin: human_safety, params: {body: true}}
       - {plugin: human_visibility}
   global_planner: {plugin: astar, inputs: {costmap: global_costmap}}
   local_costmap:
@@ -27,7 +30,7 @@ nodes:
     layers:
       - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
       - {plugin: inflation, params: {inflation_radius: 0.4}}
-      - {plugin: human_safety}
+      - {plugin: human_safety, params: {body: true}}
       - {plugin: human_visibility}
   # The situation assessment (mission_spec.md §3): human states, visible candidates, the mode, the
   # bands (the two nearest visible non-static humans), the predictor per band, the backoff.
@@ -82,7 +85,9 @@ nodes:
       # Humans without a band; not while backing off: CoHAN drops every human from the plan in
       # Backoff (no bands, humans filtered out of the laser; mission_spec.md §3.3 B7, §5), so the
       # robot goes to its backoff pose and waits there instead of fleeing the human it lets pass.
-      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.6}, modes: [SingleBand, DualBand, VelObs]}
+      # 0.3 m: CoHAN PR2's min_obstacle_dist (mission_spec.md §1.8), the clearance CoHAN's TEB keeps
+      # from every obstacle; centre to centre 0.34 + 0.3 + 0.3 = 0.94 m.
+      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.3}, modes: [SingleBand, DualBand, VelObs]}
       # the human bands (HATEB human edges)
       - {plugin: human_velocity}
       - {plugin: human_acceleration}

@@ -19,7 +19,10 @@ nodes:
     layers:
       - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
       - {plugin: inflation, params: {inflation_radius: 0.6, cost_scaling_factor: 5.0}}
-      - {plugin: human_safety}       # static humans (the policy's marks of the previous cycle)
+      # static humans (the policy's marks of the previous cycle). body: the disc where the robot
+      # would touch one is inscribed (253), so no global path runs through a standing person
+      # (hanav; in CoHAN the Gaussian peaks at 150 and the laser does not see humans).
+      - {plugin: human_safety, params: {body: true}}
       - {plugin: human_visibility}
   global_planner: {plugin: astar, inputs: {costmap: global_costmap}}
   local_costmap:
@@ -28,7 +31,7 @@ nodes:
     layers:
       - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
       - {plugin: inflation, params: {inflation_radius: 0.4}}
-      - {plugin: human_safety}
+      - {plugin: human_safety, params: {body: true}}
       - {plugin: human_visibility}
   # The situation assessment (mission_spec.md §3): human states, visible candidates, the mode, the
   # bands (the two nearest visible non-static humans), the predictor per band, the backoff.

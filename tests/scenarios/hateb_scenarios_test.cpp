@@ -199,6 +199,56 @@ TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
   // DualBand -> VelObs -> Backoff in this order: scenario_cohan_narrow_corridor_insisting (its expect block).
 }
 
+// Door crossing with the standing human in the opening (tests/scenarios/cohan/
+// cohan_door_crossing_{facing,away}.yaml; their expect blocks run as scenario_cohan_door_crossing_*):
+// facing the door, he has the shorter way (above him) in front of him and the robot takes it; with
+// his back to the door that way is behind him, and the robot takes the longer way below him, in his
+// sight (the paper's Fig. 4). In both runs most of the time the robot spends within the human layers'
+// reach (1.254 m) of him is in his front half-plane.
+TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
+  constexpr double kHumanX = 9.5, kHumanY = 3.0, kReach = 1.254;
+  struct Passage {
+    double crossing_y = std::nan("");  // the robot's y where it first reaches x = kHumanX
+    double path_length = 0.0;
+    int near = 0, near_in_front = 0;
+  };
+  const auto run = [&](const std::string& kind, double human_yaw) {
+    const fs::path out = fs::path(::testing::TempDir()) / ("cohan_door_crossing_" + kind);
+    fs::remove_all(out);
+    const auto r = run_hanav("run " + kSource + "/tests/scenarios/cohan/cohan_door_crossing_" + kind + ".yaml --out " +
+                             out.string());
+    EXPECT_EQ(r.exit_code, 0) << kind << "\n" << r.out;
+    Passage p;
+    std::ifstream steps(out / "steps.csv");
+    std::string line;
+    std::getline(steps, line);  // t,x,y,...
+    double px = std::nan(""), py = std::nan("");
+    while (std::getline(steps, line)) {
+      std::stringstream row(line);
+      std::string cell[3];
+      for (std::string& c : cell) std::getline(row, c, ',');
+      const double x = std::stod(cell[1]), y = std::stod(cell[2]);
+      if (!std::isnan(px)) p.path_length += std::hypot(x - px, y - py);
+      px = x;
+      py = y;
+      if (std::isnan(p.crossing_y) && x >= kHumanX) p.crossing_y = y;
+      if (std::hypot(x - kHumanX, y - kHumanY) < kReach) {
+        ++p.near;
+        if (std::cos(human_yaw) * (x - kHumanX) + std::sin(human_yaw) * (y - kHumanY) > 0.0) ++p.near_in_front;
+      }
+    }
+    return p;
+  };
+  const Passage facing = run("facing", 2.36), away = run("away", -0.79);
+  EXPECT_GT(facing.crossing_y, kHumanY) << "facing: the shorter way, above him";
+  EXPECT_LT(away.crossing_y, kHumanY) << "back turned: the way below him, in front of him";
+  EXPECT_GT(away.path_length, facing.path_length + 0.1);
+  for (const Passage* p : {&facing, &away}) {
+    EXPECT_GT(p->near, 20);
+    EXPECT_GT(p->near_in_front, 0.6 * p->near) << p->near_in_front << " of " << p->near;
+  }
+}
+
 // The CoHAN bad-input behaviour tests (tests/scenarios/cohan/cohan_bad_*.yaml; their expect blocks
 // run as scenario_cohan_bad_*): in each, every command stays within the pr2 profile's limits, every
 // cycle is in one of the four modes, and the run ends with an end line in events.csv.

@@ -349,10 +349,13 @@ TEST(ShippedScenarios, AllLoadWithoutProblemsAndExpand) {
     ASSERT_TRUE(s) << file << "\n" << d.format();
     EXPECT_EQ(s->name, file.stem().string());
     EXPECT_FALSE(s->run.pipeline.empty()) << file;
-    // Table I runs on CoHAN's holonomic PR2, the other scenarios on the differential-drive one.
-    const bool table_one = s->name == "open_space" || s->name == "narrow_passage" || s->name == "pillar_corridor" ||
-                           s->name.starts_with("narrow_corridor");  // and its non_stop variant
-    EXPECT_EQ(s->robot.profile, table_one ? "pr2" : "pr2_diff") << file;
+    // Table I and the door crossing with the standing human run on CoHAN's holonomic PR2 (a
+    // differential-drive robot that meets the walking human late at that door does not clear his
+    // line, and the scripted human walks into it), the other scenarios on the differential-drive one.
+    const bool holonomic = s->name == "open_space" || s->name == "narrow_passage" || s->name == "pillar_corridor" ||
+                           s->name.starts_with("narrow_corridor") ||  // and its variants
+                           s->name == "door_crossing_facing" || s->name == "door_crossing_away";
+    EXPECT_EQ(s->robot.profile, holonomic ? "pr2" : "pr2_diff") << file;
     EXPECT_DOUBLE_EQ(s->run.sim_dt, 0.05) << file;
     EXPECT_EQ(s->run.seed, 1u) << file;
     std::vector<sc::Human> humans;

@@ -20,7 +20,7 @@ bool draws_human(const HumanTrack& human, bool any_assessed, const HumanSelectio
   return twist < selection.still_twist;  // false for a NaN twist
 }
 
-ParamSchema HumanGaussianLayer::schema(double default_amplitude) {
+ParamSchema HumanGaussianLayer::schema(double default_amplitude, bool default_body) {
   ParamSchema schema;
   schema.add(ParamSpec::real("amplitude", default_amplitude)
                  .range(0.0, 254.0)
@@ -40,6 +40,11 @@ ParamSchema HumanGaussianLayer::schema(double default_amplitude) {
                  .doc("with check_twist: a static human is drawn only if |vx| + |vy| + |omega| (m/s + rad/s) is below this"));
   schema.add(ParamSpec::boolean("draw_unassessed", true)
                  .doc("draw every human when no human has an assessed state (no mode policy)"));
+  // hanav, not CoHAN: CoHAN's Gaussian peaks at 150 (< 253), so a global path could run through a
+  // standing person; CoHAN's 0.6 m square of cost 255 (mission_spec.md §3.2.6) is no obstacle either.
+  schema.add(ParamSpec::boolean("body", default_body)
+                 .doc("cells within the human's radius + the robot's footprint radius get cost 253 (inscribed): "
+                      "no path puts the robot's centre where its footprint would touch the human"));
   return schema;
 }
 
@@ -55,6 +60,10 @@ Status HumanGaussianLayer::configure(const Params& params, PluginHost& host) {
   }
   gaussian_ = HumanGaussian::make(amplitude, radius, params.boolean("variance_is_radius"));
   selection_ = {still_twist, params.boolean("draw_unassessed"), params.boolean("check_twist")};
+  body_margin_ = params.boolean("body") ? host.robot().footprint_radius : -1.0;
+  if (body_margin_ >= 0.0 && !std::isfinite(body_margin_)) {
+    return Status::invalid(name + ": body needs a finite robot footprint_radius");
+  }
   previous_ = WorldBounds{};
   return Status::ok();
 }
@@ -73,8 +82,16 @@ bool HumanGaussianLayer::pose_usable(const Pose2D& pose) const {
   return region_ != HumanGaussianRegion::kBehind || std::isfinite(pose.theta);
 }
 
-bool HumanGaussianLayer::square_on_grid(const Pose2D& pose, WorldBounds& square) const {
-  const double r = gaussian_.radius;
+double HumanGaussianLayer::reach(const HumanTrack& human) const {
+  return std::max(gaussian_.radius, body_radius(human));
+}
+
+double HumanGaussianLayer::body_radius(const HumanTrack& human) const {
+  if (body_margin_ < 0.0 || !std::isfinite(human.radius) || human.radius < 0.0) return -1.0;
+  return std::min(human.radius, kMaxBodyRadius) + body_margin_;
+}
+
+bool HumanGaussianLayer::square_on_grid(const Pose2D& pose, double r, WorldBounds& square) const {
   const double grid_max_x = geometry_.origin_x + geometry_.size_x * geometry_.resolution;
   const double grid_max_y = geometry_.origin_y + geometry_.size_y * geometry_.resolution;
   square.min_x = std::max(pose.x - r, geometry_.origin_x);
@@ -92,7 +109,7 @@ void HumanGaussianLayer::update_bounds(const LayerContext& context, WorldBounds&
     for (const HumanTrack& human : humans) {
       if (!pose_usable(human.pose) || !draws_human(human, assessed, selection_)) continue;
       WorldBounds square;
-      if (!square_on_grid(human.pose, square)) continue;
+      if (!square_on_grid(human.pose, reach(human), square)) continue;
       current.include(square.min_x, square.min_y);
       current.include(square.max_x, square.max_y);
     }
@@ -118,14 +135,16 @@ void HumanGaussianLayer::update_costs(const LayerContext& context, Costmap& mast
   const std::span<const HumanTrack> humans = context.world->humans;
   const bool assessed = any_human_assessed(humans);
   for (const HumanTrack& human : humans) {
-    if (pose_usable(human.pose) && draws_human(human, assessed, selection_)) draw(human.pose, master, clip);
+    if (pose_usable(human.pose) && draws_human(human, assessed, selection_)) draw(human, master, clip);
   }
 }
 
-void HumanGaussianLayer::draw(const Pose2D& pose, Costmap& master, const CellBounds& clip) const {
+void HumanGaussianLayer::draw(const HumanTrack& human, Costmap& master, const CellBounds& clip) const {
+  const Pose2D& pose = human.pose;
   const GridGeometry& g = master.geometry();
   const double res = g.resolution;
-  const double r = gaussian_.radius;
+  const double r = reach(human);
+  const double body = body_radius(human);
   // Cells whose centre origin + (i + 0.5)·res lies in [c − r, c + r], clamped in floating point
   // before the conversion so that a far-away human cannot overflow an int.
   const auto first_cell = [&](double centre, double origin, int lo, int hi) {
@@ -149,10 +168,12 @@ void HumanGaussianLayer::draw(const Pose2D& pose, Costmap& master, const CellBou
       std::uint8_t& cell = row[mx];
       if (cell == cost::kUnknown) continue;
       const double dx = g.origin_x + (mx + 0.5) * res - pose.x;
+      const double d = planar_norm(dx, dy);
+      if (d <= body && cell < cost::kInscribed) cell = cost::kInscribed;
       // HumanVisibilityLayer: only the half-plane behind the human.
       if (behind_only && heading_x * dx + heading_y * dy > 0.0) continue;
       std::uint8_t c = 0;
-      if (gaussian_.cost_at(planar_norm(dx, dy), c) && c > cell) cell = c;
+      if (gaussian_.cost_at(d, c) && c > cell) cell = c;
     }
   }
 }

@@ -16,6 +16,12 @@
 // inside the update window and the grid; NO_INFORMATION (255) cells are skipped; a cell keeps
 // max(cost, old), so costs are never lowered and never reach 255.
 //
+// Body (`body`, hanav): cells within the human's radius + the robot's footprint radius get at least
+// 253 (inscribed, Nav2's meaning: the robot's centre here means its footprint touches the human), so
+// no global path runs through a standing person and the band planner's feasibility check refuses a
+// trajectory into one. Not 254: a lethal body would hide the humans behind it from the mode policy's
+// line of sight, and count as a wall for the obstacle terms.
+//
 // Bounds: the host clears the update window to free before the layers write it (Nav2
 // LayeredCostmap::updateMap), so `update_bounds` asks for this cycle's squares and last cycle's
 // (a human who moved or stopped being static has its old area cleared). Squares are clipped to the
@@ -47,8 +53,10 @@ struct HumanSelection {
 
 class HumanGaussianLayer : public Layer {
  public:
-  // The parameters both layers share; only the default amplitude differs.
-  static ParamSchema schema(double default_amplitude);
+  // The parameters both layers share; only the default amplitude and `body` differ.
+  static ParamSchema schema(double default_amplitude, bool default_body);
+  // A human radius beyond this (m) is clamped for the body disc: the square stays bounded.
+  static constexpr double kMaxBodyRadius = 5.0;
 
   Status configure(const Params& params, PluginHost& host) override;
   Status on_geometry(const GridGeometry& geometry) override;
@@ -63,10 +71,15 @@ class HumanGaussianLayer : public Layer {
 
  private:
   [[nodiscard]] bool pose_usable(const Pose2D& pose) const;
-  // The human's square clipped to the grid (world coordinates); false when it misses the grid.
-  [[nodiscard]] bool square_on_grid(const Pose2D& pose, WorldBounds& square) const;
-  // Writes one human into master cells [x0, x1) x [y0, y1) (already inside the window and grid).
-  void draw(const Pose2D& pose, Costmap& master, const CellBounds& clip) const;
+  // The body disc's radius for this human (m); negative without `body` or a usable human radius.
+  [[nodiscard]] double body_radius(const HumanTrack& human) const;
+  // Half-side of the square drawn for this human: the Gaussian's radius or the body's, the larger.
+  [[nodiscard]] double reach(const HumanTrack& human) const;
+  // The square of half-side r round the pose, clipped to the grid (world coordinates); false when
+  // it misses the grid.
+  [[nodiscard]] bool square_on_grid(const Pose2D& pose, double r, WorldBounds& square) const;
+  // Writes one human into the master cells inside `clip` (already inside the window and grid).
+  void draw(const HumanTrack& human, Costmap& master, const CellBounds& clip) const;
 
   HumanGaussianRegion region_;
   HumanGaussian gaussian_;
@@ -74,6 +87,7 @@ class HumanGaussianLayer : public Layer {
   GridGeometry geometry_;
   bool has_geometry_ = false;
   WorldBounds previous_;  // the union of the squares drawn last cycle
+  double body_margin_ = -1.0;  // the robot's footprint radius with `body`, else negative
 };
 
 }  // namespace hanav::plugins::layers

@@ -2,6 +2,6 @@
 
 namespace hanav::plugins {
 
-ParamSchema HumanSafetyLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude); }
+ParamSchema HumanSafetyLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude, kDefaultBody); }
 
 }  // namespace hanav::plugins

@@ -252,3 +252,40 @@ TEST(HumanSafetyLayer, ZeroRadiusOrAmplitudeDrawsNothing) {
 }
 
 }  // namespace
+
+// `body` (hanav, off by default as in CoHAN): cells within the human's radius (0.3 m) + the robot's
+// footprint radius (0.34 m, the fake host's default) are inscribed (253), so no path puts the
+// robot's centre where its footprint would touch the human; the Gaussian goes on beyond.
+TEST(HumanSafetyLayer, BodyMarksTheDiscWhereTheFootprintWouldTouchTheHumanInscribed) {
+  Fixture off;
+  off.world.humans = {make_human(1, 0.0, 0.0)};
+  off.draw();
+  EXPECT_EQ(off.at(0, 0), 150) << "CoHAN: a global path may run through a standing person";
+
+  Fixture f({{"body", true}});
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.set(0, 2, cost::kLethal);     // stays lethal
+  f.set(0, -2, cost::kUnknown);  // never written
+  f.draw();
+  EXPECT_EQ(f.at(0, 0), cost::kInscribed);
+  EXPECT_EQ(f.at(12, 0), cost::kInscribed);  // 0.60 m
+  EXPECT_EQ(f.at(-8, 9), cost::kInscribed);  // 0.602 m
+  EXPECT_NEAR(f.at(13, 0), 150 * std::exp(-0.65 * 0.65 / 3.0), 1);  // 0.65 m: the Gaussian
+  EXPECT_EQ(f.at(0, 2), cost::kLethal);
+  EXPECT_EQ(f.at(0, -2), cost::kUnknown);
+
+  // A wider robot, a wider disc; the square (and the bounds) grow to hold a body larger than radius.
+  Fixture wide({{"body", true}, {"radius", 0.5}});
+  wide.host.robot_limits.footprint_radius = 0.6;
+  ASSERT_TRUE(wide.layer.configure(hanav::testing::params_from_schema(HumanSafetyLayer::schema(),
+                                                                      {{"body", true}, {"radius", 0.5}}),
+                                   wide.host));
+  ASSERT_TRUE(wide.layer.on_geometry(wide.geometry));
+  wide.world.humans = {make_human(1, 0.0, 0.0)};
+  const hanav::WorldBounds b = wide.bounds();
+  EXPECT_LE(b.max_x, 0.9 + 1e-9);
+  EXPECT_GE(b.max_x, 0.9 - 1e-9);
+  wide.draw();
+  EXPECT_EQ(wide.at(17, 0), cost::kInscribed);  // 0.85 m < 0.3 + 0.6
+  EXPECT_EQ(wide.at(19, 0), 0);                 // 0.95 m: beyond body and Gaussian
+}

@@ -130,3 +130,20 @@ TEST(HumanVisibilityLayer, WritesOnlyInsideTheWindowAndTheMap) {
 }
 
 }  // namespace
+
+namespace {
+
+// With `body` the disc where the robot's footprint would touch the human (0.3 + 0.34 m) is
+// inscribed all round, in front too; the half Gaussian stays behind only.
+TEST(HumanVisibilityLayer, BodyIsMarkedAllRoundTheGaussianOnlyBehind) {
+  Fixture f({{"body", true}});
+  f.world.humans = {make_human(1, 0.0, 0.0, 0.0)};  // facing +x
+  f.draw();
+  EXPECT_EQ(f.at(10, 0), hanav::cost::kInscribed);   // 0.5 m in front
+  EXPECT_EQ(f.at(-10, 0), hanav::cost::kInscribed);  // 0.5 m behind
+  EXPECT_EQ(f.at(14, 0), 0);                         // 0.7 m in front: no Gaussian there
+  EXPECT_GT(f.at(-14, 0), 0);                        // 0.7 m behind
+  EXPECT_LT(f.at(-14, 0), hanav::cost::kInscribed);
+}
+
+}  // namespace
