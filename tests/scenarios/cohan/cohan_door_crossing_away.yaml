@@ -5,7 +5,8 @@
 # 0.94 m centre to centre; the band's penalty is soft, so a little less at the closest).
 # He has his back to the door, so the way above him is behind him (the human_visibility layer): the
 # robot takes the longer way below him, in front of him, as the paper's Fig. 4.
-# Measured, seed 1 (no perception noise, so every seed gives this run): closest 0.913 m (human 2; human 1: 1.12 m), goal at 23.8 s, path 13.24 m.
+# Measured, seed 1 (no perception noise, so every seed gives this run):
+# closest 0.913 m (human 2; human 1: 1.12 m), goal at 23.8 s, path 13.24 m.
 # tests/scenarios/hateb_scenarios_test.cpp (CohanDoorCrossing) runs this file and its twin and checks
 # the side each passes him on and that the run with his back turned is the longer one.
 hanav_scenario: 1

@@ -4,7 +4,8 @@
 # opening, keeping CoHAN's clearance (dynamic_obstacle min_obstacle_dist 0.3 m: 0.34 + 0.3 + 0.3 =
 # 0.94 m centre to centre; the band's penalty is soft, so a little less at the closest).
 # He faces the door, so the shorter way, above him, is in front of him: the robot takes it.
-# Measured, seed 1 (no perception noise, so every seed gives this run): closest 0.921 m (human 2; human 1: 1.12 m), goal at 23.1 s, path 13.04 m.
+# Measured, seed 1 (no perception noise, so every seed gives this run):
+# closest 0.921 m (human 2; human 1: 1.12 m), goal at 23.1 s, path 13.04 m.
 # tests/scenarios/hateb_scenarios_test.cpp (CohanDoorCrossing) runs this file and its twin and checks
 # the side each passes him on and that the run with his back turned is the longer one.
 hanav_scenario: 1
