@@ -249,6 +249,30 @@ TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
   }
 }
 
+// The crowd hall (configs/scenarios/crowd_hall.yaml: 18 social-force pedestrians, respawning), seeds
+// 1-10, with the CoHAN pipeline and its crowd configuration (VelObs only, as the paper ran crowds):
+// no contact in any run. cohan_velobs also crosses the hall in at least 8 of the 10 (9 measured);
+// full cohan mostly times out there, waiting for still humans (docs/results/eval.md).
+TEST(CohanCrowdHall, NoContactOverTenSeeds) {
+  const fs::path out = fs::path(::testing::TempDir()) / "cohan_crowd_hall";
+  fs::remove_all(out);
+  const auto r = run_hanav("eval " + kSource + "/configs/scenarios/crowd_hall.yaml --pipeline " + kSource +
+                           "/configs/pipelines/cohan.yaml --pipeline " + kSource +
+                           "/configs/pipelines/cohan_velobs.yaml --repetitions 10 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary.size(), 2u);
+  for (const auto& row : summary) {
+    const std::string pipeline = row.at("pipeline").get<std::string>();
+    EXPECT_EQ(row.at("repetitions").get<int>(), 10) << pipeline;
+    EXPECT_EQ(row.at("collisions").get<int>(), 0) << pipeline;
+    if (pipeline == "cohan_velobs") {
+      EXPECT_GE(row.at("success_rate").get<double>(), 0.8);
+    }
+  }
+}
+
 // The CoHAN bad-input behaviour tests (tests/scenarios/cohan/cohan_bad_*.yaml; their expect blocks
 // run as scenario_cohan_bad_*): in each, every command stays within the pr2 profile's limits, every
 // cycle is in one of the four modes, and the run ends with an end line in events.csv.
