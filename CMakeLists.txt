@@ -18,9 +18,11 @@ include(GNUInstallDirs)
 set(HANAV_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/hanav/plugins")
 set(HANAV_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# Our code is C++; the only C is idlc's generated message code (interfaces/idl), built with its defaults.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra> $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>
+                    $<$<COMPILE_LANGUAGE:CXX>:-Wshadow> $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>)
 if(HANAV_WERROR)
-  add_compile_options(-Werror)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
 if(HANAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

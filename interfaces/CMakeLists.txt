@@ -19,3 +19,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hanavConfigVersion.
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)  # 0.x: minors may break
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hanavConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hanavConfigVersion.cmake
   cmake/hanavPlugin.cmake cmake/hanav_plugin.map DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanav)
+
+# The DDS types and C++ helpers (hanav::dds), for the DDS plugins and tools only.
+add_subdirectory(idl)

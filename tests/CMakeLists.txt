@@ -19,6 +19,9 @@ endfunction()
 hanav_unit_test(plugin_registry_test unit/plugin_registry_test.cpp)
 hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
 hanav_unit_test(plugin_isolation_test unit/plugin_isolation_test.cpp)
+# hanav::dds: loopback config, ROS 2 type names, typed readers and writers (domains 101-104).
+hanav_unit_test(dds_test unit/dds_test.cpp)
+target_link_libraries(dds_test PRIVATE hanav::dds)
 hanav_unit_test(cli_test unit/cli_test.cpp)
 add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run_log hanav_lm hanav_velocity
                  hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
