@@ -21,7 +21,7 @@ hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
 hanav_unit_test(plugin_isolation_test unit/plugin_isolation_test.cpp)
 # hanav::dds: loopback config, ROS 2 type names, typed readers and writers (domains 101-104).
 hanav_unit_test(dds_test unit/dds_test.cpp)
-target_link_libraries(dds_test PRIVATE hanav::dds)
+target_link_libraries(dds_test PRIVATE hanav::dds hanav_plugin_testing)
 hanav_unit_test(cli_test unit/cli_test.cpp)
 add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run_log hanav_lm hanav_velocity
                  hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
@@ -71,6 +71,11 @@ set_tests_properties(solver_scenarios_test PROPERTIES LABELS scenario)
 add_dependencies(solver_scenarios_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation
                  hanav_lm hanav_ceres hanav_ipopt hanav_velocity hanav_acceleration hanav_kinematics_diff_drive
                  hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
+# `hanav run` with a dds_publisher sink read by this process (domain 108).
+hanav_unit_test(dds_run_test scenarios/dds_run_test.cpp)
+target_link_libraries(dds_run_test PRIVATE hanav::dds)
+set_tests_properties(dds_run_test PROPERTIES LABELS scenario)
+add_dependencies(dds_run_test hanav_dds_publisher)
 hanav_unit_test(hateb_scenarios_test scenarios/hateb_scenarios_test.cpp)
 target_link_libraries(hateb_scenarios_test PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(hateb_scenarios_test PROPERTIES LABELS scenario)

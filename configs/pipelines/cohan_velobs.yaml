@@ -74,7 +74,7 @@ nodes:
       - {plugin: kinematics_diff_drive}
       - {plugin: time_optimal}
       - {plugin: obstacle, adaptive_weight: true, params: {min_obstacle_dist: 0.1}}
-      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.6}}   # humans without a band
+      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.3}}   # humans without a band; CoHAN PR2 min_obstacle_dist
       # the human bands (HATEB human edges)
       - {plugin: human_velocity}
       - {plugin: human_acceleration}

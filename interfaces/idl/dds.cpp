@@ -31,7 +31,11 @@ Status Participant::open(std::uint32_t domain_id, std::string_view config) {
       const std::string text(config);
       const dds_entity_t domain = dds_create_domain(domain_id, text.c_str());
       // PRECONDITION_NOT_MET: the domain exists already (created outside this helper); share it.
-      if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) return dds_error("dds_create_domain", domain);
+      if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+        return dds_error("dds: Cyclone refused the configuration of domain " + std::to_string(domain_id) +
+                             " (its own message is on standard error); dds_create_domain",
+                         domain);
+      }
       created_domains().insert(domain_id);
     }
   }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -203,8 +204,9 @@ TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
 // cohan_door_crossing_{facing,away}.yaml; their expect blocks run as scenario_cohan_door_crossing_*):
 // facing the door, he has the shorter way (above him) in front of him and the robot takes it; with
 // his back to the door that way is behind him, and the robot takes the longer way below him, in his
-// sight (the paper's Fig. 4). In both runs most of the time the robot spends within the human layers'
-// reach (1.254 m) of him is in his front half-plane.
+// sight (the paper's Fig. 4); without the visibility layer it takes the shorter way again. In both
+// runs most of the time the robot spends within the human layers' reach (1.254 m) of him is in his
+// front half-plane.
 TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
   constexpr double kHumanX = 9.5, kHumanY = 3.0, kReach = 1.254;
   struct Passage {
@@ -212,11 +214,11 @@ TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
     double path_length = 0.0;
     int near = 0, near_in_front = 0;
   };
-  const auto run = [&](const std::string& kind, double human_yaw) {
-    const fs::path out = fs::path(::testing::TempDir()) / ("cohan_door_crossing_" + kind);
+  const auto run = [&](const std::string& kind, double human_yaw, const std::string& sets) {
+    const fs::path out = fs::path(::testing::TempDir()) / ("cohan_door_crossing_" + kind + (sets.empty() ? "" : "_set"));
     fs::remove_all(out);
     const auto r = run_hanav("run " + kSource + "/tests/scenarios/cohan/cohan_door_crossing_" + kind + ".yaml --out " +
-                             out.string());
+                             out.string() + sets);
     EXPECT_EQ(r.exit_code, 0) << kind << "\n" << r.out;
     Passage p;
     std::ifstream steps(out / "steps.csv");
@@ -239,7 +241,13 @@ TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
     }
     return p;
   };
-  const Passage facing = run("facing", 2.36), away = run("away", -0.79);
+  const Passage facing = run("facing", 2.36, ""), away = run("away", -0.79, "");
+  // The same back-turned run without the visibility layer (amplitude 0 in both costmaps) takes the
+  // shorter way above him: it is the layer that chooses.
+  const Passage blind = run("away", -0.79,
+                            " --set pipeline.nodes.global_costmap.layers.3.params.amplitude=0"
+                            " --set pipeline.nodes.local_costmap.layers.3.params.amplitude=0");
+  EXPECT_GT(blind.crossing_y, kHumanY) << "without the visibility layer: above him";
   EXPECT_GT(facing.crossing_y, kHumanY) << "facing: the shorter way, above him";
   EXPECT_LT(away.crossing_y, kHumanY) << "back turned: the way below him, in front of him";
   EXPECT_GT(away.path_length, facing.path_length + 0.1);
@@ -251,7 +259,7 @@ TEST(CohanDoorCrossing, TheRobotTakesTheWayTheStandingHumanCanSee) {
 
 // The crowd hall (configs/scenarios/crowd_hall.yaml: 18 social-force pedestrians, respawning), seeds
 // 1-10, with the CoHAN pipeline and its crowd configuration (VelObs only, as the paper ran crowds):
-// no contact in any run. cohan_velobs also crosses the hall in at least 8 of the 10 (9 measured);
+// no contact in any run. cohan_velobs also crosses the hall in at least 8 of the 10 (10 measured);
 // full cohan mostly times out there, waiting for still humans (docs/results/eval.md).
 TEST(CohanCrowdHall, NoContactOverTenSeeds) {
   const fs::path out = fs::path(::testing::TempDir()) / "cohan_crowd_hall";
@@ -263,6 +271,9 @@ TEST(CohanCrowdHall, NoContactOverTenSeeds) {
   std::ifstream in(out / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   ASSERT_EQ(summary.size(), 2u);
+  std::set<std::string> pipelines;
+  for (const auto& row : summary) pipelines.insert(row.at("pipeline").get<std::string>());
+  EXPECT_EQ(pipelines, (std::set<std::string>{"cohan", "cohan_velobs"}));
   for (const auto& row : summary) {
     const std::string pipeline = row.at("pipeline").get<std::string>();
     EXPECT_EQ(row.at("repetitions").get<int>(), 10) << pipeline;
@@ -275,7 +286,8 @@ TEST(CohanCrowdHall, NoContactOverTenSeeds) {
 
 // The CoHAN bad-input behaviour tests (tests/scenarios/cohan/cohan_bad_*.yaml; their expect blocks
 // run as scenario_cohan_bad_*): in each, every command stays within the pr2 profile's limits, every
-// cycle is in one of the four modes, and the run ends with an end line in events.csv.
+// cycle is in one of the four modes, and the run ends with an end line in events.csv; with humans
+// inside the footprint the robot still reaches its goal.
 TEST(CohanBadInput, CommandsStayWithinTheLimitsTheModeIsDefinedAndTheRunEnds) {
   constexpr double kVx = 0.7, kVxBack = 0.4, kVy = 0.7, kOmega = 1.2, kEps = 1e-9;  // configs/robots/pr2.yaml
   for (const char* name : {"human_on_goal", "goal_in_obstacle", "human_in_footprint", "tracker_stops", "backoff_blocked"}) {
@@ -299,7 +311,13 @@ TEST(CohanBadInput, CommandsStayWithinTheLimitsTheModeIsDefinedAndTheRunEnds) {
       ++rows;
     }
     EXPECT_GT(rows, 100) << name;
-    EXPECT_NE(read_file(out / "events.csv").find(",end,,"), std::string::npos) << name;
+    const std::string events = read_file(out / "events.csv");
+    EXPECT_NE(events.find(",end,,"), std::string::npos) << name;
+    // Humans inside the footprint: the robot still plans its way out and reaches the goal (a
+    // standing human's layer `body` must not wall it in).
+    if (std::string(name) == "human_in_footprint") {
+      EXPECT_NE(events.find(",end,,goal_reached"), std::string::npos) << events;
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // hanav::dds (interfaces/idl): the loopback configuration, the ROS 2 type names, and typed writers and
 // readers carrying every field of Twist, Path (sequences, strings), TrackedHumans and PlannerStatus;
-// a transient-local late joiner gets the last sample. Loopback only, domains 101-104 (tests/README.md
+// a transient-local late joiner gets the last sample; a configuration Cyclone refuses is an error.
+// Loopback only, domains 101-104 and 109 (tests/README.md
 // lists the domain ids of every DDS test).
 #include <gtest/gtest.h>
 
@@ -13,30 +14,18 @@
 #include <vector>
 
 #include "hanav/dds/dds.hpp"
+#include "testing/dds_wait.hpp"
 
 namespace {
 
 namespace hd = hanav::dds;
 
-// Polls `reader` until `f` has seen a sample or 5 s pass.
-template <class T, class F>
-bool take_within_5s(hd::Reader<T>& reader, F&& f) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (std::chrono::steady_clock::now() < end) {
-    if (reader.take(f) > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
-}
+using hanav::testing::take_within_5s;
+using hanav::testing::within_5s;
 
 template <class W, class R>
 bool matched_within_5s(const W& writer, const R& reader) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (std::chrono::steady_clock::now() < end) {
-    if (writer.matched_readers() > 0 && reader.matched_writers() > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
+  return within_5s([&] { return writer.matched_readers() > 0 && reader.matched_writers() > 0; });
 }
 
 std::string without_comments_and_space(std::string text) {
@@ -191,12 +180,21 @@ TEST(Dds, AReliableReaderDoesNotMatchABestEffortWriter) {
   ASSERT_TRUE(writer.open(a, "rt/odom_twist", hd::QosProfile::sensor_data()));
   ASSERT_TRUE(reliable_reader.open(b, "rt/odom_twist", hd::QosProfile{}));
   ASSERT_TRUE(best_effort_reader.open(b, "rt/odom_twist", hd::QosProfile::sensor_data()));
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (best_effort_reader.matched_writers() < 1 && std::chrono::steady_clock::now() < end) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_EQ(best_effort_reader.matched_writers(), 1);
+  EXPECT_TRUE(within_5s([&] { return best_effort_reader.matched_writers() == 1; }));
   EXPECT_EQ(reliable_reader.matched_writers(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Dds, AConfigurationCycloneRefusesIsAnErrorAndNoParticipant) {
+  // Cyclone would otherwise fall back to its defaults (every interface, multicast): never.
+  hd::Participant p;
+  const hanav::Status s = p.open(109, "<CycloneDDS><Domain><General><Bogus/></General></Domain></CycloneDDS>");
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("refused the configuration of domain 109"), std::string::npos) << s.message();
+  EXPECT_FALSE(p.is_open());
 }
 
 }  // namespace

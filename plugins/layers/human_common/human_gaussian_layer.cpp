@@ -20,7 +20,7 @@ bool draws_human(const HumanTrack& human, bool any_assessed, const HumanSelectio
   return twist < selection.still_twist;  // false for a NaN twist
 }
 
-ParamSchema HumanGaussianLayer::schema(double default_amplitude, bool default_body) {
+ParamSchema HumanGaussianLayer::schema(double default_amplitude) {
   ParamSchema schema;
   schema.add(ParamSpec::real("amplitude", default_amplitude)
                  .range(0.0, 254.0)
@@ -42,7 +42,7 @@ ParamSchema HumanGaussianLayer::schema(double default_amplitude, bool default_bo
                  .doc("draw every human when no human has an assessed state (no mode policy)"));
   // hanav, not CoHAN: CoHAN's Gaussian peaks at 150 (< 253), so a global path could run through a
   // standing person; CoHAN's 0.6 m square of cost 255 (mission_spec.md §3.2.6) is no obstacle either.
-  schema.add(ParamSpec::boolean("body", default_body)
+  schema.add(ParamSpec::boolean("body", false)
                  .doc("cells within the human's radius + the robot's footprint radius get cost 253 (inscribed): "
                       "no path puts the robot's centre where its footprint would touch the human"));
   return schema;
@@ -60,9 +60,13 @@ Status HumanGaussianLayer::configure(const Params& params, PluginHost& host) {
   }
   gaussian_ = HumanGaussian::make(amplitude, radius, params.boolean("variance_is_radius"));
   selection_ = {still_twist, params.boolean("draw_unassessed"), params.boolean("check_twist")};
-  body_margin_ = params.boolean("body") ? host.robot().footprint_radius : -1.0;
-  if (body_margin_ >= 0.0 && !std::isfinite(body_margin_)) {
-    return Status::invalid(name + ": body needs a finite robot footprint_radius");
+  body_margin_ = -1.0;
+  if (params.boolean("body")) {
+    const double footprint = host.robot().footprint_radius;
+    if (!(footprint >= 0.0 && std::isfinite(footprint))) {
+      return Status::invalid(name + ": body needs the robot's footprint_radius, a finite number >= 0");
+    }
+    body_margin_ = footprint;
   }
   previous_ = WorldBounds{};
   return Status::ok();
@@ -82,13 +86,19 @@ bool HumanGaussianLayer::pose_usable(const Pose2D& pose) const {
   return region_ != HumanGaussianRegion::kBehind || std::isfinite(pose.theta);
 }
 
-double HumanGaussianLayer::reach(const HumanTrack& human) const {
-  return std::max(gaussian_.radius, body_radius(human));
+double HumanGaussianLayer::reach(const HumanTrack& human, const Pose2D& robot) const {
+  return std::max(gaussian_.radius, body_radius(human, robot));
 }
 
-double HumanGaussianLayer::body_radius(const HumanTrack& human) const {
-  if (body_margin_ < 0.0 || !std::isfinite(human.radius) || human.radius < 0.0) return -1.0;
-  return std::min(human.radius, kMaxBodyRadius) + body_margin_;
+double HumanGaussianLayer::body_radius(const HumanTrack& human, const Pose2D& robot) const {
+  if (body_margin_ < 0.0) return -1.0;
+  // A radius that is not a number >= 0 counts as 0: the disc is then the footprint's alone.
+  const double human_radius = human.radius >= 0.0 ? std::min(human.radius, kMaxBodyRadius) : 0.0;
+  const double r = human_radius + body_margin_;
+  // Already touching: no body, or the robot could not plan its way out (the planners refuse a start
+  // cell of cost >= 253).
+  if (planar_norm(robot.x - human.pose.x, robot.y - human.pose.y) <= r) return -1.0;
+  return r;
 }
 
 bool HumanGaussianLayer::square_on_grid(const Pose2D& pose, double r, WorldBounds& square) const {
@@ -109,7 +119,7 @@ void HumanGaussianLayer::update_bounds(const LayerContext& context, WorldBounds&
     for (const HumanTrack& human : humans) {
       if (!pose_usable(human.pose) || !draws_human(human, assessed, selection_)) continue;
       WorldBounds square;
-      if (!square_on_grid(human.pose, reach(human), square)) continue;
+      if (!square_on_grid(human.pose, reach(human, context.world->robot.pose), square)) continue;
       current.include(square.min_x, square.min_y);
       current.include(square.max_x, square.max_y);
     }
@@ -135,16 +145,19 @@ void HumanGaussianLayer::update_costs(const LayerContext& context, Costmap& mast
   const std::span<const HumanTrack> humans = context.world->humans;
   const bool assessed = any_human_assessed(humans);
   for (const HumanTrack& human : humans) {
-    if (pose_usable(human.pose) && draws_human(human, assessed, selection_)) draw(human, master, clip);
+    if (pose_usable(human.pose) && draws_human(human, assessed, selection_)) {
+      draw(human, context.world->robot.pose, master, clip);
+    }
   }
 }
 
-void HumanGaussianLayer::draw(const HumanTrack& human, Costmap& master, const CellBounds& clip) const {
+void HumanGaussianLayer::draw(const HumanTrack& human, const Pose2D& robot, Costmap& master,
+                              const CellBounds& clip) const {
   const Pose2D& pose = human.pose;
   const GridGeometry& g = master.geometry();
   const double res = g.resolution;
-  const double r = reach(human);
-  const double body = body_radius(human);
+  const double r = reach(human, robot);
+  const double body = body_radius(human, robot);
   // Cells whose centre origin + (i + 0.5)·res lies in [c − r, c + r], clamped in floating point
   // before the conversion so that a far-away human cannot overflow an int.
   const auto first_cell = [&](double centre, double origin, int lo, int hi) {

@@ -12,15 +12,19 @@
 // (no mode policy; CoHAN: no states message for 1 s), every human is drawn if `draw_unassessed`.
 // Humans with a non-finite position (or heading, for the visibility layer) are skipped.
 //
-// Writing (CoHAN updateCosts): cells whose centres lie in the (2·radius)² square around the human,
+// Writing (CoHAN updateCosts): cells whose centres lie in the (2·radius)² square around the human (or
+// the body's, when larger),
 // inside the update window and the grid; NO_INFORMATION (255) cells are skipped; a cell keeps
 // max(cost, old), so costs are never lowered and never reach 255.
 //
-// Body (`body`, hanav): cells within the human's radius + the robot's footprint radius get at least
-// 253 (inscribed, Nav2's meaning: the robot's centre here means its footprint touches the human), so
-// no global path runs through a standing person and the band planner's feasibility check refuses a
-// trajectory into one. Not 254: a lethal body would hide the humans behind it from the mode policy's
-// line of sight, and count as a wall for the obstacle terms.
+// Body (`body`, hanav, off by default): cells within the human's radius + the robot's footprint
+// radius get at least 253 (inscribed, Nav2's meaning: the robot's centre here means its footprint
+// touches the human), so no global path runs through a standing person and the band planner's
+// feasibility check refuses a trajectory into one. Not 254: a lethal body would hide the humans
+// behind it from the mode policy's line of sight, and count as a wall for the obstacle terms. A
+// human whose disc already holds the robot's centre gets no body (the robot must be able to plan
+// its way out); a human radius that is not a number >= 0 counts as 0, one above kMaxBodyRadius as
+// that. Each human's square then has half-side max(radius, body radius).
 //
 // Bounds: the host clears the update window to free before the layers write it (Nav2
 // LayeredCostmap::updateMap), so `update_bounds` asks for this cycle's squares and last cycle's
@@ -53,8 +57,8 @@ struct HumanSelection {
 
 class HumanGaussianLayer : public Layer {
  public:
-  // The parameters both layers share; only the default amplitude and `body` differ.
-  static ParamSchema schema(double default_amplitude, bool default_body);
+  // The parameters both layers share; only the default amplitude differs.
+  static ParamSchema schema(double default_amplitude);
   // A human radius beyond this (m) is clamped for the body disc: the square stays bounded.
   static constexpr double kMaxBodyRadius = 5.0;
 
@@ -71,15 +75,16 @@ class HumanGaussianLayer : public Layer {
 
  private:
   [[nodiscard]] bool pose_usable(const Pose2D& pose) const;
-  // The body disc's radius for this human (m); negative without `body` or a usable human radius.
-  [[nodiscard]] double body_radius(const HumanTrack& human) const;
+  // The body disc's radius for this human (m); negative without `body` or when the robot's centre
+  // is inside it.
+  [[nodiscard]] double body_radius(const HumanTrack& human, const Pose2D& robot) const;
   // Half-side of the square drawn for this human: the Gaussian's radius or the body's, the larger.
-  [[nodiscard]] double reach(const HumanTrack& human) const;
+  [[nodiscard]] double reach(const HumanTrack& human, const Pose2D& robot) const;
   // The square of half-side r round the pose, clipped to the grid (world coordinates); false when
   // it misses the grid.
   [[nodiscard]] bool square_on_grid(const Pose2D& pose, double r, WorldBounds& square) const;
   // Writes one human into the master cells inside `clip` (already inside the window and grid).
-  void draw(const HumanTrack& human, Costmap& master, const CellBounds& clip) const;
+  void draw(const HumanTrack& human, const Pose2D& robot, Costmap& master, const CellBounds& clip) const;
 
   HumanGaussianRegion region_;
   HumanGaussian gaussian_;

@@ -2,6 +2,6 @@
 
 namespace hanav::plugins {
 
-ParamSchema HumanSafetyLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude, kDefaultBody); }
+ParamSchema HumanSafetyLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude); }
 
 }  // namespace hanav::plugins

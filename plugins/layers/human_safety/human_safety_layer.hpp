@@ -17,7 +17,6 @@ namespace hanav::plugins {
 class HumanSafetyLayer final : public layers::HumanGaussianLayer {
  public:
   static constexpr double kDefaultAmplitude = 150.0;
-  static constexpr bool kDefaultBody = false;
   static ParamSchema schema();
 
   HumanSafetyLayer() : HumanGaussianLayer(layers::HumanGaussianRegion::kAround) {}

@@ -2,6 +2,6 @@
 
 namespace hanav::plugins {
 
-ParamSchema HumanVisibilityLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude, kDefaultBody); }
+ParamSchema HumanVisibilityLayer::schema() { return HumanGaussianLayer::schema(kDefaultAmplitude); }
 
 }  // namespace hanav::plugins

@@ -17,7 +17,6 @@ namespace hanav::plugins {
 class HumanVisibilityLayer final : public layers::HumanGaussianLayer {
  public:
   static constexpr double kDefaultAmplitude = 254.0;
-  static constexpr bool kDefaultBody = false;
   static ParamSchema schema();
 
   HumanVisibilityLayer() : HumanGaussianLayer(layers::HumanGaussianRegion::kBehind) {}

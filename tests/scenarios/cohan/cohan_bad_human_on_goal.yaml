@@ -4,9 +4,9 @@
 # tolerance). Expected (cohan_modes README, "Behaviour on bad input"): the robot drives up, stops short
 # of the human, is stuck beside a still human (VelObs), backs off to a free side (Backoff, arrival not
 # reportable) and waits; the run ends on its timeout: success false, no contact, the mode always one
-# of the four, commands within the pr2 limits. (A `static` human on the goal from t = 0, facing the
-# robot, is a different case: the global planner finds no path to the goal every cycle, status
-# no_solution, and the robot never moves; facing away, the robot drives up and is stuck, VelObs.)
+# of the four, commands within the pr2 limits. (A `static` human on the goal from t = 0 is a
+# different case: the human layers' body puts the goal in a cost-253 disc, the global planner finds
+# no path to it every cycle, status no_solution, and the robot never moves, whichever way he faces.)
 hanav_scenario: 1
 name: cohan_bad_human_on_goal
 description: A human walks onto the robot's goal and stands there for the rest of the run.

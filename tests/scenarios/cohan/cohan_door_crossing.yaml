@@ -2,9 +2,10 @@
 # with the cohan pipeline. A scripted human (he does not react) comes through a 1.0 m door that holds
 # one agent; the robot must give him the door. Because he does not react, "no contact and he reaches
 # his goal" means the robot yielded; min_human_distance says it did so at CoHAN's safety distance,
-# 1.24 m centre to centre = footprint 0.34 + human 0.3 + 0.6 m clearance (dynamic_obstacle
-# min_obstacle_dist / human_robot_safety min_human_robot_dist). teb_baseline keeps only 1.11 m here.
-# Measured, seed 1 (no perception noise, so every seed gives this run): DualBand on the walking human
+# 1.24 m centre to centre = footprint 0.34 + human 0.3 + 0.6 m clearance (human_robot_safety
+# min_human_robot_dist: the walking human has a band). teb_baseline keeps only 1.11 m here.
+# Measured, seed 1 (no perception noise, so every seed gives this run; the same run after the
+# layers' body and cohan.yaml's dynamic_obstacle 0.3 m of 2026-12-17): DualBand on the walking human
 # from 0.1 s; the robot stops 2.8 m before the door (x 3.2, t 5 s) as he reaches it (5.6 s), backs
 # 0.7 m down and away from his way while he passes (closest 1.41 m at 8.05 s), resumes at 9.5 s and
 # goes through the door at 15.5 s; goal at 23.65 s, path 10.97 m. It waits in front of the door, not

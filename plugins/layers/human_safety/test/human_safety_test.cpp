@@ -251,20 +251,22 @@ TEST(HumanSafetyLayer, ZeroRadiusOrAmplitudeDrawsNothing) {
   }
 }
 
-}  // namespace
-
 // `body` (hanav, off by default as in CoHAN): cells within the human's radius (0.3 m) + the robot's
 // footprint radius (0.34 m, the fake host's default) are inscribed (253), so no path puts the
 // robot's centre where its footprint would touch the human; the Gaussian goes on beyond.
+constexpr hanav::Pose2D kRobotFarAway{20.0, 20.0, 0.0};
+
 TEST(HumanSafetyLayer, BodyMarksTheDiscWhereTheFootprintWouldTouchTheHumanInscribed) {
   Fixture off;
+  off.world.robot.pose = kRobotFarAway;
   off.world.humans = {make_human(1, 0.0, 0.0)};
   off.draw();
   EXPECT_EQ(off.at(0, 0), 150) << "CoHAN: a global path may run through a standing person";
 
   Fixture f({{"body", true}});
+  f.world.robot.pose = kRobotFarAway;
   f.world.humans = {make_human(1, 0.0, 0.0)};
-  f.set(0, 2, cost::kLethal);     // stays lethal
+  f.set(0, 2, cost::kLethal);    // stays lethal
   f.set(0, -2, cost::kUnknown);  // never written
   f.draw();
   EXPECT_EQ(f.at(0, 0), cost::kInscribed);
@@ -273,19 +275,74 @@ TEST(HumanSafetyLayer, BodyMarksTheDiscWhereTheFootprintWouldTouchTheHumanInscri
   EXPECT_NEAR(f.at(13, 0), 150 * std::exp(-0.65 * 0.65 / 3.0), 1);  // 0.65 m: the Gaussian
   EXPECT_EQ(f.at(0, 2), cost::kLethal);
   EXPECT_EQ(f.at(0, -2), cost::kUnknown);
+}
 
-  // A wider robot, a wider disc; the square (and the bounds) grow to hold a body larger than radius.
+TEST(HumanSafetyLayer, BodyGrowsWithTheRobotAndTheSquareHoldsIt) {
+  hanav::testing::FakeHost host;
+  host.robot_limits.footprint_radius = 0.6;
   Fixture wide({{"body", true}, {"radius", 0.5}});
-  wide.host.robot_limits.footprint_radius = 0.6;
-  ASSERT_TRUE(wide.layer.configure(hanav::testing::params_from_schema(HumanSafetyLayer::schema(),
-                                                                      {{"body", true}, {"radius", 0.5}}),
-                                   wide.host));
+  ASSERT_TRUE(wide.layer.configure(
+      hanav::testing::params_from_schema(HumanSafetyLayer::schema(), {{"body", true}, {"radius", 0.5}}), host));
   ASSERT_TRUE(wide.layer.on_geometry(wide.geometry));
+  wide.world.robot.pose = kRobotFarAway;
   wide.world.humans = {make_human(1, 0.0, 0.0)};
   const hanav::WorldBounds b = wide.bounds();
-  EXPECT_LE(b.max_x, 0.9 + 1e-9);
-  EXPECT_GE(b.max_x, 0.9 - 1e-9);
+  EXPECT_NEAR(b.max_x, 0.9, 1e-9);  // 0.3 + 0.6 > radius 0.5
+  EXPECT_NEAR(b.min_y, -0.9, 1e-9);
   wide.draw();
   EXPECT_EQ(wide.at(17, 0), cost::kInscribed);  // 0.85 m < 0.3 + 0.6
   EXPECT_EQ(wide.at(19, 0), 0);                 // 0.95 m: beyond body and Gaussian
 }
+
+TEST(HumanSafetyLayer, BodyWithOddRadiiAndABadFootprint) {
+  Fixture f({{"body", true}}, 201, 101);
+  f.world.robot.pose = kRobotFarAway;
+  f.world.humans = {make_human(1, -3.0, 0.0), make_human(2, 0.0, 0.0)};
+  f.world.humans[0].radius = kNaN;  // counts as 0: the footprint's disc alone, 0.34 m
+  f.world.humans[1].radius = -1.0;  // the same
+  f.draw();
+  EXPECT_EQ(f.at(-60 + 6, 0), cost::kInscribed);  // 0.30 m from human 1
+  EXPECT_LT(f.at(-60 + 8, 0), cost::kInscribed);  // 0.40 m: the Gaussian only
+  EXPECT_EQ(f.at(6, 0), cost::kInscribed);
+  EXPECT_LT(f.at(8, 0), cost::kInscribed);
+
+  Fixture huge({{"body", true}}, 201, 101);
+  huge.world.robot.pose = kRobotFarAway;
+  huge.world.humans = {make_human(1, 0.0, 0.0)};
+  huge.world.humans[0].radius = 1e9;  // clamped to kMaxBodyRadius: the square stays bounded
+  const hanav::WorldBounds b = huge.bounds();
+  EXPECT_NEAR(b.min_y, -2.525, 1e-9);  // clipped to the grid
+  EXPECT_NEAR(b.max_x, 5.025, 1e-9);
+  huge.draw();
+  EXPECT_EQ(huge.at(98, 0), cost::kInscribed);  // 4.9 m < 5 + 0.34
+
+  hanav::testing::FakeHost host;
+  host.robot_limits.footprint_radius = kNaN;
+  HumanSafetyLayer layer;
+  const hanav::Status s = layer.configure(hanav::testing::params_from_schema(HumanSafetyLayer::schema(), {{"body", true}}), host);
+  EXPECT_EQ(s.code(), hanav::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("footprint_radius"), std::string::npos) << s.message();
+}
+
+TEST(HumanSafetyLayer, NoBodyForAHumanTheRobotAlreadyTouches) {
+  // Else the robot's own cell is inscribed and the global planner refuses to start from it.
+  Fixture f({{"body", true}});
+  f.world.robot.pose = {0.3, 0.0, 0.0};
+  f.world.humans = {make_human(1, 0.0, 0.0)};
+  f.draw();
+  EXPECT_EQ(f.at(0, 0), 150);
+  EXPECT_EQ(f.at(6, 0), 145);  // 0.3 m: the Gaussian, trunc(150 · exp(−0.09 / 3))
+}
+
+TEST(HumanSafetyLayer, BodyNeitherWithRadiusOrAmplitudeZero) {
+  for (const char* key : {"radius", "amplitude"}) {
+    Fixture f({{"body", true}, {key, 0.0}});
+    f.world.robot.pose = kRobotFarAway;
+    f.world.humans = {make_human(1, 0.0, 0.0)};
+    f.draw();
+    EXPECT_EQ(f.written_cells(), 0) << key;
+    EXPECT_TRUE(f.bounds().empty()) << key;
+  }
+}
+
+}  // namespace

@@ -129,14 +129,11 @@ TEST(HumanVisibilityLayer, WritesOnlyInsideTheWindowAndTheMap) {
   EXPECT_GT(edge.master.at(100, 50), 0);
 }
 
-}  // namespace
-
-namespace {
-
 // With `body` the disc where the robot's footprint would touch the human (0.3 + 0.34 m) is
 // inscribed all round, in front too; the half Gaussian stays behind only.
 TEST(HumanVisibilityLayer, BodyIsMarkedAllRoundTheGaussianOnlyBehind) {
   Fixture f({{"body", true}});
+  f.world.robot.pose = {20.0, 20.0, 0.0};
   f.world.humans = {make_human(1, 0.0, 0.0, 0.0)};  // facing +x
   f.draw();
   EXPECT_EQ(f.at(10, 0), hanav::cost::kInscribed);   // 0.5 m in front

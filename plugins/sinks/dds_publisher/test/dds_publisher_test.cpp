@@ -1,0 +1,191 @@
+// `dds_publisher`: one consumed cycle arrives on every topic, field for field, at a reader in another
+// participant (ROS 2 type names and default QoS); empty topic names turn topics off; bad parameters
+// and consume-before-configure are refused. Loopback only, domains 105-107 (tests/README.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dds_publisher_sink.hpp"
+#include "hanav/dds/dds.hpp"
+#include "ros_conversions.hpp"
+#include "testing/dds_wait.hpp"
+#include "testing/fake_host.hpp"
+#include "testing/params_from_schema.hpp"
+
+namespace {
+
+namespace hd = hanav::dds;
+using hanav::plugins::DdsPublisherSink;
+
+using hanav::testing::take_within_5s;
+
+template <class T>
+bool matched_within_5s(const hd::Reader<T>& reader) {
+  return hanav::testing::within_5s([&] { return reader.matched_writers() > 0; });
+}
+
+struct Cycle {
+  hanav::Path global{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 1.0, 1.5707963267948966}};
+  hanav::TimedPath band{{{0.0, 0.0, 0.0}, {}, 0.0}, {{0.3, 0.0, 0.1}, {}, 0.5}, {{0.6, 0.1, 0.2}, {}, 1.0}};
+  std::vector<hanav::HumanPrediction> humans{
+      {4, {{{5.0, 0.0, 3.1}, {}, 0.0}, {{4.5, 0.0, 3.1}, {}, 2.5}, {{4.0, 0.0, 3.1}, {}, 5.0}}},
+      {9, {{{1.0, 3.0, -1.5}, {}, 0.0}, {{1.0, 2.0, -1.5}, {}, 1.0}}}};
+  std::vector<int> banded{4, 9};
+  hanav::CycleOutput out;
+  Cycle() {
+    out.time = 12.25;
+    out.command = {0.4, -0.1, 0.3};
+    out.mode = hanav::PlanningMode::kDualBand;
+    out.global_path = &global;
+    out.robot_trajectory = &band;
+    out.human_trajectories = humans;
+    out.banded_humans = banded;
+    out.mode_reason = "DualBand: humans 4, 9 visible within 10 m";
+    out.solve_time_ms = 3.5;
+  }
+};
+
+hanav::Params params(std::initializer_list<hanav::testing::ParamOverride> overrides) {
+  return hanav::testing::params_from_schema(DdsPublisherSink::schema(), overrides);
+}
+
+TEST(DdsPublisher, EveryTopicCarriesTheCycle) {
+  hanav::testing::FakeHost host;
+  DdsPublisherSink sink;
+  ASSERT_TRUE(sink.configure(params({{"domain", std::int64_t{105}}}), host));
+
+  hd::Participant viewer;
+  ASSERT_TRUE(viewer.open(105));
+  hd::Reader<geometry_msgs_msg_dds__Twist_> cmd;
+  hd::Reader<nav_msgs_msg_dds__Path_> local, global;
+  hd::Reader<visualization_msgs_msg_dds__MarkerArray_> humans;
+  hd::Reader<hanav_msgs_msg_dds__PlannerStatus_> status;
+  ASSERT_TRUE(cmd.open(viewer, "rt/cmd_vel"));
+  ASSERT_TRUE(local.open(viewer, "rt/hanav/local_plan"));
+  ASSERT_TRUE(global.open(viewer, "rt/hanav/global_plan"));
+  ASSERT_TRUE(humans.open(viewer, "rt/hanav/human_plans"));
+  ASSERT_TRUE(status.open(viewer, "rt/hanav/status"));
+  ASSERT_TRUE(matched_within_5s(cmd) && matched_within_5s(local) && matched_within_5s(global) &&
+              matched_within_5s(humans) && matched_within_5s(status));
+
+  Cycle c;
+  ASSERT_TRUE(sink.consume(c.out));
+  EXPECT_EQ(sink.cycles_published(), 1);
+  EXPECT_EQ(sink.failed_writes(), 0);
+
+  ASSERT_TRUE(take_within_5s(cmd, [&](const geometry_msgs_msg_dds__Twist_& t) {
+    EXPECT_EQ(t.linear_.x_, 0.4);
+    EXPECT_EQ(t.linear_.y_, -0.1);
+    EXPECT_EQ(t.angular_.z_, 0.3);
+  }));
+  ASSERT_TRUE(take_within_5s(local, [&](const nav_msgs_msg_dds__Path_& p) {
+    EXPECT_STREQ(p.header_.frame_id_, "map");
+    EXPECT_EQ(p.header_.stamp_.sec_, 12);
+    EXPECT_EQ(p.header_.stamp_.nanosec_, 250000000u);
+    ASSERT_EQ(p.poses_._length, 3u);
+    EXPECT_EQ(p.poses_._buffer[1].pose_.position_.x_, 0.3);
+    EXPECT_EQ(p.poses_._buffer[2].header_.stamp_.sec_, 13);  // 12.25 + 1.0
+    EXPECT_EQ(p.poses_._buffer[2].header_.stamp_.nanosec_, 250000000u);
+    EXPECT_NEAR(p.poses_._buffer[2].pose_.orientation_.z_, std::sin(0.1), 1e-12);
+    EXPECT_NEAR(p.poses_._buffer[2].pose_.orientation_.w_, std::cos(0.1), 1e-12);
+  }));
+  ASSERT_TRUE(take_within_5s(global, [&](const nav_msgs_msg_dds__Path_& p) {
+    ASSERT_EQ(p.poses_._length, 3u);
+    EXPECT_EQ(p.poses_._buffer[2].pose_.position_.y_, 1.0);
+    EXPECT_NEAR(p.poses_._buffer[2].pose_.orientation_.z_, std::sqrt(0.5), 1e-12);
+  }));
+  ASSERT_TRUE(take_within_5s(humans, [&](const visualization_msgs_msg_dds__MarkerArray_& a) {
+    ASSERT_EQ(a.markers_._length, 3u);
+    EXPECT_EQ(a.markers_._buffer[0].action_, 3);  // DELETEALL
+    const visualization_msgs_msg_dds__Marker_& m = a.markers_._buffer[1];
+    EXPECT_EQ(m.id_, 4);
+    EXPECT_EQ(m.type_, 4);  // LINE_STRIP
+    EXPECT_STREQ(m.ns_, "human_plans");
+    ASSERT_EQ(m.points_._length, 3u);
+    ASSERT_EQ(m.colors_._length, 3u);
+    EXPECT_EQ(m.points_._buffer[2].x_, 4.0);
+    // time as colour: now is dark blue, 5 s ahead (colour_span_s) is yellow
+    EXPECT_LT(m.colors_._buffer[0].g_, 0.1f);
+    EXPECT_GT(m.colors_._buffer[2].r_, 0.9f);
+    EXPECT_GT(m.colors_._buffer[2].g_, 0.8f);
+    EXPECT_EQ(a.markers_._buffer[2].id_, 9);
+    EXPECT_EQ(a.markers_._buffer[2].points_._length, 2u);
+  }));
+  ASSERT_TRUE(take_within_5s(status, [&](const hanav_msgs_msg_dds__PlannerStatus_& s) {
+    EXPECT_STREQ(s.mode_, "DualBand");
+    EXPECT_STREQ(s.status_, "ok");
+    EXPECT_STREQ(s.message_, "DualBand: humans 4, 9 visible within 10 m");
+    ASSERT_EQ(s.banded_human_ids_._length, 2u);
+    EXPECT_EQ(s.banded_human_ids_._buffer[1], 9);
+    EXPECT_EQ(s.cycle_time_ms_, 3.5);
+    EXPECT_EQ(s.solver_iterations_, -1);
+  }));
+}
+
+TEST(DdsPublisher, AFailedCycleSaysWhyAndEmptyTopicsAreOff) {
+  hanav::testing::FakeHost host;
+  DdsPublisherSink sink;
+  ASSERT_TRUE(sink.configure(params({{"domain", std::int64_t{106}},
+                                     {"cmd_vel_topic", std::string()},
+                                     {"local_plan_topic", std::string()},
+                                     {"human_plans_topic", std::string()}}),
+                             host));
+  hd::Participant viewer;
+  ASSERT_TRUE(viewer.open(106));
+  hd::Reader<geometry_msgs_msg_dds__Twist_> cmd;
+  hd::Reader<nav_msgs_msg_dds__Path_> global;
+  hd::Reader<hanav_msgs_msg_dds__PlannerStatus_> status;
+  ASSERT_TRUE(cmd.open(viewer, "rt/cmd_vel"));
+  ASSERT_TRUE(global.open(viewer, "rt/hanav/global_plan"));
+  ASSERT_TRUE(status.open(viewer, "rt/hanav/status"));
+  ASSERT_TRUE(matched_within_5s(global) && matched_within_5s(status));
+  EXPECT_EQ(cmd.matched_writers(), 0) << "cmd_vel_topic is empty: no writer";
+
+  Cycle c;
+  c.out.status = hanav::Status::no_solution("no path from start to goal");
+  c.out.global_path = nullptr;
+  c.out.command = {};
+  ASSERT_TRUE(sink.consume(c.out));
+  ASSERT_TRUE(take_within_5s(status, [&](const hanav_msgs_msg_dds__PlannerStatus_& s) {
+    EXPECT_STREQ(s.status_, "no_solution");
+    EXPECT_STREQ(s.message_, "no path from start to goal");
+  }));
+  ASSERT_TRUE(take_within_5s(global, [&](const nav_msgs_msg_dds__Path_& p) { EXPECT_EQ(p.poses_._length, 0u); }));
+}
+
+TEST(DdsPublisher, BadParametersAndConsumeBeforeConfigureAreRefused) {
+  hanav::testing::FakeHost host;
+  DdsPublisherSink unconfigured;
+  Cycle c;
+  EXPECT_EQ(unconfigured.consume(c.out).code(), hanav::StatusCode::kFailedPrecondition);
+
+  DdsPublisherSink bad_domain;
+  const hanav::Status s = bad_domain.configure(params({{"domain", std::int64_t{231}}}), host);
+  EXPECT_EQ(s.code(), hanav::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("domain"), std::string::npos) << s.message();
+
+  DdsPublisherSink bad_topic;
+  const hanav::Status t = bad_topic.configure(params({{"domain", std::int64_t{107}}, {"status_topic", std::string("rt/bad name*")}}), host);
+  EXPECT_FALSE(t) << "a topic name DDS refuses";
+  EXPECT_NE(t.message().find("status_topic"), std::string::npos) << t.message();
+}
+
+TEST(RosConversions, TimeQuaternionAndColour) {
+  namespace ros = hanav::plugins::ros;
+  const auto t = ros::to_time(1.9999999999);
+  EXPECT_EQ(t.sec_, 2);
+  EXPECT_EQ(t.nanosec_, 0u);
+  EXPECT_EQ(ros::to_time(-1.0).sec_, 0);
+  EXPECT_EQ(ros::to_time(std::nan("")).sec_, 0);
+  const auto q = ros::to_quaternion(3.141592653589793);
+  EXPECT_NEAR(q.z_, 1.0, 1e-12);
+  EXPECT_NEAR(q.w_, 0.0, 1e-12);
+  const auto early = ros::time_colour(0.0, 5.0), late = ros::time_colour(50.0, 5.0);
+  EXPECT_LT(early.r_, late.r_);
+  EXPECT_EQ(late.g_, ros::time_colour(5.0, 5.0).g_);  // clamped at the span
+  EXPECT_EQ(early.a_, 1.0f);
+}
+
+}  // namespace
