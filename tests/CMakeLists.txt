@@ -19,7 +19,7 @@ endfunction()
 hanav_unit_test(plugin_registry_test unit/plugin_registry_test.cpp)
 hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
 hanav_unit_test(plugin_isolation_test unit/plugin_isolation_test.cpp)
-# hanav::dds: loopback config, ROS 2 type names, typed readers and writers (domains 101-104).
+# hanav::dds: loopback config, ROS 2 type names, typed readers and writers (domains: tests/README.md).
 hanav_unit_test(dds_test unit/dds_test.cpp)
 target_link_libraries(dds_test PRIVATE hanav::dds hanav_plugin_testing)
 hanav_unit_test(cli_test unit/cli_test.cpp)

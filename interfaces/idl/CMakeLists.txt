@@ -3,7 +3,6 @@
 # (include/hanav/dds/: RAII entities, QoS, typed readers and writers, the loopback configuration).
 # For the DDS plugins (sinks/dds_publisher, sources/dds_*, drivers/pepper) and tools/fake_pepper;
 # nothing else links Cyclone.
-enable_language(C)
 find_package(CycloneDDS 0.10 REQUIRED)
 
 idlc_generate(TARGET hanav_dds_idl FILES ros_msgs.idl hanav_msgs.idl

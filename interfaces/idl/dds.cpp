@@ -1,7 +1,8 @@
 #include "hanav/dds/dds.hpp"
 
-#include <mutex>
-#include <set>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace hanav::dds {
@@ -11,12 +12,39 @@ Status dds_error(std::string_view what, dds_return_t rc) {
 }
 
 namespace {
-// Domains created by this process. Cyclone deletes every participant of a domain with the domain
-// entity, so these live until dds_delete(DDS_CYCLONEDDS_HANDLE) at exit.
-std::mutex g_domains_mutex;
-std::set<std::uint32_t>& created_domains() {
-  static std::set<std::uint32_t> domains;
-  return domains;
+// True when every <Domain Id="..."> of `xml` is "any" or `domain_id`, and there is one: Cyclone
+// ignores a Domain element for another id and then uses its own defaults (every interface,
+// multicast), which hanav never does silently.
+bool domains_match(const std::string& xml, std::uint32_t domain_id) {
+  const std::regex element(R"(<\s*Domain\b[^>]*>)", std::regex::icase);
+  const std::regex id(R"(\bId\s*=\s*["']([^"']*)["'])", std::regex::icase);
+  int domains = 0;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element); it != std::sregex_iterator(); ++it) {
+    ++domains;
+    std::smatch m;
+    const std::string tag = it->str();
+    if (!std::regex_search(tag, m, id)) return false;  // Cyclone's default Id is "any"; be explicit
+    const std::string v = m[1].str();
+    if (v != "any" && v != std::to_string(domain_id)) return false;
+  }
+  return domains > 0;
+}
+
+// The configuration as XML text: a file:// URI or a path is read here, so that it can be checked.
+Status config_text(std::string_view config, std::string& out) {
+  std::string c(config);
+  const bool xml = c.find('<') != std::string::npos;
+  if (xml) {
+    out = std::move(c);
+    return Status::ok();
+  }
+  if (c.rfind("file://", 0) == 0) c = c.substr(7);
+  std::ifstream in(c);
+  if (!in) return Status::not_found("dds: cannot read the configuration file '" + c + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  out = text.str();
+  return Status::ok();
 }
 }  // namespace
 
@@ -25,19 +53,21 @@ Status Participant::open(std::uint32_t domain_id, std::string_view config) {
     return Status::invalid("dds: domain id " + std::to_string(domain_id) + " is out of range 0.." +
                            std::to_string(kMaxDomainId));
   }
-  {
-    const std::lock_guard<std::mutex> lock(g_domains_mutex);
-    if (!created_domains().contains(domain_id)) {
-      const std::string text(config);
-      const dds_entity_t domain = dds_create_domain(domain_id, text.c_str());
-      // PRECONDITION_NOT_MET: the domain exists already (created outside this helper); share it.
-      if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
-        return dds_error("dds: Cyclone refused the configuration of domain " + std::to_string(domain_id) +
-                             " (its own message is on standard error); dds_create_domain",
-                         domain);
-      }
-      created_domains().insert(domain_id);
-    }
+  std::string xml;
+  if (Status s = config_text(config, xml); !s) return s;
+  if (!domains_match(xml, domain_id)) {
+    return Status::invalid("dds: the configuration has no <Domain Id=\"any\"> or <Domain Id=\"" +
+                           std::to_string(domain_id) + "\">, or one for another domain (Cyclone would then use its "
+                           "defaults: every interface, multicast)");
+  }
+  // The domain entity lives until the process ends (deleting it deletes its participants). When the
+  // domain exists already (another hanav DDS plugin of this process opened it), it is shared, with
+  // the configuration it was opened with.
+  const dds_entity_t domain = dds_create_domain(domain_id, xml.c_str());
+  if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+    return dds_error("dds: Cyclone refused the configuration of domain " + std::to_string(domain_id) +
+                         " (its own message is on standard error); dds_create_domain",
+                     domain);
   }
   const dds_entity_t participant = dds_create_participant(domain_id, nullptr, nullptr);
   if (participant < 0) return dds_error("dds_create_participant", participant);
@@ -58,7 +88,9 @@ Status open_endpoint(const Participant& participant, const dds_topic_descriptor_
   if (t < 0) return dds_error("dds_create_topic '" + name + "'", t);
   Entity topic_entity(t);
   dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
+  // max_blocking_time 0: a writer whose history of unacknowledged samples is full refuses the sample
+  // at once (the write fails and is counted) instead of waiting: a control cycle never blocks here.
+  dds_qset_reliability(q, qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, 0);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, qos.depth);
   dds_qset_durability(q, qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   // As rmw_cyclonedds: a writer that goes away does not dispose its (keyless) instance.
@@ -67,8 +99,8 @@ Status open_endpoint(const Participant& participant, const dds_topic_descriptor_
                                 : dds_create_writer(participant.handle(), t, q, nullptr);
   dds_delete_qos(q);
   if (e < 0) return dds_error(std::string(reader ? "dds_create_reader '" : "dds_create_writer '") + name + "'", e);
+  endpoint_out = Entity(e);  // the old endpoint goes before its topic
   topic_out = std::move(topic_entity);
-  endpoint_out = Entity(e);
   return Status::ok();
 }
 

@@ -182,9 +182,9 @@ TEST(HatebPredictors, ABandPredictorThatIsNoInstanceIsRefusedWithItsKey) {
 
 namespace {
 
-// The CoHAN pipeline (issue #10, in progress): the mode policy runs in the cycle. Crossing in open
-// space it bands the human (DualBand) and reaches the goal; in the pillar corridor, stuck beside a
-// still human, it goes DualBand -> VelObs -> Backoff (the Table I outcome is #10's to fix).
+// The CoHAN pipeline (issue #10): the mode policy runs in the cycle. Crossing in open space it bands
+// the human (DualBand) and reaches the goal; the pillar corridor, where the baseline deadlocks, it
+// solves in DualBand without contact.
 TEST(CohanPipeline, TheModePolicyChoosesTheModesInTheCycle) {
   auto r = run_hanav("validate " + kSource + "/configs/pipelines/cohan.yaml " + kSource + "/configs/pipelines/cohan_velobs.yaml");
   EXPECT_EQ(r.exit_code, 0) << r.out;

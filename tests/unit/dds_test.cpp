@@ -1,7 +1,7 @@
 // hanav::dds (interfaces/idl): the loopback configuration, the ROS 2 type names, and typed writers and
 // readers carrying every field of Twist, Path (sequences, strings), TrackedHumans and PlannerStatus;
 // a transient-local late joiner gets the last sample; a configuration Cyclone refuses is an error.
-// Loopback only, domains 101-104 and 109 (tests/README.md
+// Loopback only, domains 101-104, 109 and 110 (tests/README.md
 // lists the domain ids of every DDS test).
 #include <gtest/gtest.h>
 
@@ -188,10 +188,26 @@ TEST(Dds, AReliableReaderDoesNotMatchABestEffortWriter) {
 
 namespace {
 
+TEST(Dds, AConfigurationForAnotherDomainOrNoneIsRefusedBeforeCycloneSeesIt) {
+  // Cyclone ignores a <Domain> for another id and would use its defaults: refused here, no socket.
+  hd::Participant p;
+  hanav::Status s = p.open(110, "<CycloneDDS><Domain Id=\"7\"><General/></Domain></CycloneDDS>");
+  EXPECT_EQ(s.code(), hanav::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("Domain Id=\"110\""), std::string::npos) << s.message();
+  s = p.open(110, "<CycloneDDS></CycloneDDS>");
+  EXPECT_EQ(s.code(), hanav::StatusCode::kInvalidArgument);
+  s = p.open(110, "file:///nonexistent/loopback.xml");
+  EXPECT_EQ(s.code(), hanav::StatusCode::kNotFound);
+  EXPECT_NE(s.message().find("/nonexistent/loopback.xml"), std::string::npos) << s.message();
+  EXPECT_FALSE(p.is_open());
+  // The shipped file, by URI, is fine.
+  EXPECT_TRUE(p.open(110, "file://" + std::string(HANAV_SOURCE_DIR) + "/configs/dds/loopback.xml"));
+}
+
 TEST(Dds, AConfigurationCycloneRefusesIsAnErrorAndNoParticipant) {
   // Cyclone would otherwise fall back to its defaults (every interface, multicast): never.
   hd::Participant p;
-  const hanav::Status s = p.open(109, "<CycloneDDS><Domain><General><Bogus/></General></Domain></CycloneDDS>");
+  const hanav::Status s = p.open(109, "<CycloneDDS><Domain Id=\"any\"><General><Bogus/></General></Domain></CycloneDDS>");
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("refused the configuration of domain 109"), std::string::npos) << s.message();
   EXPECT_FALSE(p.is_open());

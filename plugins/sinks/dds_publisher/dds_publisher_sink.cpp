@@ -1,7 +1,9 @@
 #include "dds_publisher_sink.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "ros_conversions.hpp"
 
@@ -24,7 +26,11 @@ ParamSchema DdsPublisherSink::schema() {
   schema.add(ParamSpec::string("config", "")
                  .doc("Cyclone DDS configuration (XML text or a file:// URI); empty: loopback only (configs/dds/loopback.xml)"));
   schema.add(ParamSpec::string("frame_id", "map").doc("frame of every stamped message"));
-  schema.add(ParamSpec::string("cmd_vel_topic", "rt/cmd_vel").doc("geometry_msgs/Twist; empty: off"));
+  // Not rt/cmd_vel by default: that is the robot base's topic, the driver's to write (the pepper
+  // driver clamps and watches it). A simulated run publishing there would drive any base listening.
+  schema.add(ParamSpec::string("cmd_vel_topic", "rt/hanav/cmd_vel")
+                 .doc("geometry_msgs/Twist; rt/cmd_vel drives a base that listens there (set it only without a driver "
+                      "that does); empty: off"));
   schema.add(ParamSpec::string("local_plan_topic", "rt/hanav/local_plan").doc("nav_msgs/Path; empty: off"));
   schema.add(ParamSpec::string("global_plan_topic", "rt/hanav/global_plan").doc("nav_msgs/Path; empty: off"));
   schema.add(ParamSpec::string("human_plans_topic", "rt/hanav/human_plans")
@@ -37,6 +43,10 @@ ParamSchema DdsPublisherSink::schema() {
                  .range(0.01, 1000.0)
                  .doc("human plans: a vertex planned this far ahead gets the last colour of the time scale"));
   schema.add(ParamSpec::real("line_width", 0.05).unit("m").range(0.001, 10.0).doc("human plans: line width"));
+  schema.add(ParamSpec::real("wait_for_readers_s", 0.0)
+                 .unit("s")
+                 .range(0.0, 60.0)
+                 .doc("configure waits up to this long for a reader of every topic (0: do not wait)"));
   return schema;
 }
 
@@ -72,7 +82,23 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
                    open(status_, "status_topic")}) {
     if (!s) return s;
   }
+  const double wait_s = params.real("wait_for_readers_s");
+  if (wait_s > 0.0) {
+    const auto all_read = [&] {
+      const auto read = [](const auto& w) { return !w.is_open() || w.matched_readers() > 0; };
+      return read(cmd_vel_) && read(local_plan_) && read(global_plan_) && read(human_plans_) && read(status_);
+    };
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+    while (!all_read() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (!all_read()) host.log(LogLevel::kWarn, instance_ + ": not every topic has a reader after wait_for_readers_s");
+  }
   return Status::ok();
+}
+
+Status DdsPublisherSink::flush() {
+  if (failed_writes_ == 0) return Status::ok();
+  return Status::internal(instance_ + ": " + std::to_string(failed_writes_) + " samples could not be written in " +
+                          std::to_string(cycles_) + " cycles");
 }
 
 void DdsPublisherSink::count(const Status& s, Status& first_failure) {
@@ -111,10 +137,13 @@ void DdsPublisherSink::fill_path(const Poses* poses, double time, std::vector<ge
 }
 
 void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
-  const std::size_t n = cycle.human_trajectories.size();
+  // A LINE_STRIP needs two points: shorter trajectories get no marker.
+  std::size_t n = 0;
+  for (const HumanPrediction& h : cycle.human_trajectories) n += h.path.size() >= 2 ? 1 : 0;
   markers_.assign(n + 1, visualization_msgs_msg_dds__Marker_{});
   if (marker_points_.size() < n) marker_points_.resize(n);
   if (marker_colours_.size() < n) marker_colours_.resize(n);
+  std::size_t next = 0;  // the next human trajectory to look at
   for (std::size_t m = 0; m <= n; ++m) {
     visualization_msgs_msg_dds__Marker_& marker = markers_[m];
     marker.header_.stamp_ = ros::to_time(cycle.time);
@@ -123,11 +152,12 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
     marker.texture_resource_ = marker.text_ = marker.mesh_resource_ = text(empty_);
     marker.texture_.header_.frame_id_ = marker.texture_.format_ = marker.mesh_file_.filename_ = text(empty_);
     marker.pose_.orientation_.w_ = 1.0;
-    if (m == 0) {  // clears the previous cycle's lines (RViz: DELETEALL in this namespace)
+    if (m == 0) {  // clears the previous cycle's lines (RViz2 deletes every marker of the topic)
       marker.action_ = kDeleteAll;
       continue;
     }
-    const HumanPrediction& human = cycle.human_trajectories[m - 1];
+    while (cycle.human_trajectories[next].path.size() < 2) ++next;
+    const HumanPrediction& human = cycle.human_trajectories[next++];
     std::vector<geometry_msgs_msg_dds__Point_>& points = marker_points_[m - 1];
     std::vector<std_msgs_msg_dds__ColorRGBA_>& colours = marker_colours_[m - 1];
     points.clear();
@@ -175,7 +205,7 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
     msg.header_.frame_id_ = text(frame_id_);
     mode_text_ = to_string(cycle.mode);
     status_text_ = to_string(cycle.status.code());
-    message_text_ = cycle.status ? std::string(cycle.mode_reason) : cycle.status.message();
+    message_text_.assign(cycle.status ? cycle.mode_reason : std::string_view(cycle.status.message()));
     msg.mode_ = text(mode_text_);
     msg.status_ = text(status_text_);
     msg.message_ = text(message_text_);
@@ -183,7 +213,7 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
     msg.banded_human_ids_._buffer = banded_.data();
     msg.banded_human_ids_._length = msg.banded_human_ids_._maximum = static_cast<std::uint32_t>(banded_.size());
     msg.solver_iterations_ = -1;  // not in CycleOutput yet
-    msg.cycle_time_ms_ = cycle.solve_time_ms;
+    msg.cycle_time_ms_ = cycle.solve_time_ms;  // the cycle before the sinks
     msg.overruns_ = 0;
     count(status_.write(msg), first_failure);
   }

@@ -4,14 +4,16 @@
 //
 // Topics (names are parameters; an empty name turns that topic off), all with the frame `frame_id`
 // and the cycle's time as stamp:
-//   rt/cmd_vel            geometry_msgs/Twist         the command sent to the driver (body frame)
+//   rt/hanav/cmd_vel      geometry_msgs/Twist         the command sent to the driver (body frame); not
+//                         rt/cmd_vel by default: that topic drives a base, it is the driver's
 //   rt/hanav/local_plan   nav_msgs/Path               the robot's band; pose i stamped time + t_i
 //   rt/hanav/global_plan  nav_msgs/Path               the global path (empty when there is none)
-//   rt/hanav/human_plans  visualization_msgs/MarkerArray  a DELETEALL, then one LINE_STRIP per
-//                         predicted or banded human (ns "human_plans", id = human id), each vertex
-//                         coloured by its time (viridis over `colour_span_s`), as the paper's figures
+//   rt/hanav/human_plans  visualization_msgs/MarkerArray  a DELETEALL, then one LINE_STRIP per human
+//                         band the planner optimised this cycle (ns "human_plans", id = human id; two
+//                         points or more), each vertex coloured by its time (viridis over
+//                         `colour_span_s`), as the paper's figures
 //   rt/hanav/status       hanav_msgs/PlannerStatus    mode, banded human ids, the cycle status and its
-//                         message (or the mode policy's reason), solve time
+//                         message (or the mode policy's reason), the cycle's time before the sinks
 // QoS: ROS 2's default profile (reliable, keep last `depth`, volatile). Domain `domain` (ROS 2's
 // default 0), configuration `config` (empty: hanav's loopback-only one, configs/dds/loopback.xml).
 //
@@ -19,8 +21,10 @@
 // count (PlannerStatus.solver_iterations is -1: not known) and the overrun count (0 outside
 // `hanav live`, which does not exist yet).
 //
-// `consume` writes the samples (a keep-last writer does not block) and never throws; its buffers
-// grow to the largest cycle and are reused. A failed write is counted and returned as the status.
+// `configure` may wait `wait_for_readers_s` for readers. `consume` writes the samples (a writer
+// never waits: a full history of unacknowledged samples refuses the sample) and never throws; its
+// buffers grow to the largest cycle and are reused. A failed write is counted and returned as the
+// status; `flush` reports the count of the run.
 #pragma once
 
 #include <cstdint>
@@ -39,7 +43,7 @@ class DdsPublisherSink final : public Sink {
 
   Status configure(const Params& params, PluginHost& host) override;
   Status consume(const CycleOutput& cycle) override;
-  Status flush() override { return Status::ok(); }
+  Status flush() override;
 
   [[nodiscard]] std::int64_t cycles_published() const { return cycles_; }
   [[nodiscard]] std::int64_t failed_writes() const { return failed_writes_; }

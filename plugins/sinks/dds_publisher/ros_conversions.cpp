@@ -37,7 +37,7 @@ std_msgs_msg_dds__ColorRGBA_ time_colour(double t, double span) {
                                                               {0.128f, 0.567f, 0.551f},
                                                               {0.369f, 0.789f, 0.383f},
                                                               {0.993f, 0.906f, 0.144f}}};
-  double u = span > 0.0 && std::isfinite(t) ? t / span : 0.0;
+  double u = span > 0.0 && !std::isnan(t) ? t / span : 0.0;  // +inf: the last colour
   u = std::clamp(u, 0.0, 1.0) * 4.0;
   const auto i = std::min<std::size_t>(static_cast<std::size_t>(u), 3);
   const auto f = static_cast<float>(u - static_cast<double>(i));

@@ -1,9 +1,11 @@
 // `dds_publisher`: one consumed cycle arrives on every topic, field for field, at a reader in another
-// participant (ROS 2 type names and default QoS); empty topic names turn topics off; bad parameters
-// and consume-before-configure are refused. Loopback only, domains 105-107 (tests/README.md).
+// participant (ROS 2 type names and default QoS; the command on rt/hanav/cmd_vel, not the base's
+// rt/cmd_vel); empty topic names turn topics off; bad parameters and consume-before-configure are
+// refused. Loopback only, domains 105-107 (tests/README.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,7 +33,8 @@ struct Cycle {
   hanav::TimedPath band{{{0.0, 0.0, 0.0}, {}, 0.0}, {{0.3, 0.0, 0.1}, {}, 0.5}, {{0.6, 0.1, 0.2}, {}, 1.0}};
   std::vector<hanav::HumanPrediction> humans{
       {4, {{{5.0, 0.0, 3.1}, {}, 0.0}, {{4.5, 0.0, 3.1}, {}, 2.5}, {{4.0, 0.0, 3.1}, {}, 5.0}}},
-      {9, {{{1.0, 3.0, -1.5}, {}, 0.0}, {{1.0, 2.0, -1.5}, {}, 1.0}}}};
+      {9, {{{1.0, 3.0, -1.5}, {}, 0.0}, {{1.0, 2.0, -1.5}, {}, 1.0}}},
+      {11, {{{7.0, 7.0, 0.0}, {}, 0.0}}}};  // one point: no LINE_STRIP
   std::vector<int> banded{4, 9};
   hanav::CycleOutput out;
   Cycle() {
@@ -62,7 +65,7 @@ TEST(DdsPublisher, EveryTopicCarriesTheCycle) {
   hd::Reader<nav_msgs_msg_dds__Path_> local, global;
   hd::Reader<visualization_msgs_msg_dds__MarkerArray_> humans;
   hd::Reader<hanav_msgs_msg_dds__PlannerStatus_> status;
-  ASSERT_TRUE(cmd.open(viewer, "rt/cmd_vel"));
+  ASSERT_TRUE(cmd.open(viewer, "rt/hanav/cmd_vel"));
   ASSERT_TRUE(local.open(viewer, "rt/hanav/local_plan"));
   ASSERT_TRUE(global.open(viewer, "rt/hanav/global_plan"));
   ASSERT_TRUE(humans.open(viewer, "rt/hanav/human_plans"));
@@ -74,6 +77,7 @@ TEST(DdsPublisher, EveryTopicCarriesTheCycle) {
   ASSERT_TRUE(sink.consume(c.out));
   EXPECT_EQ(sink.cycles_published(), 1);
   EXPECT_EQ(sink.failed_writes(), 0);
+  EXPECT_TRUE(sink.flush());
 
   ASSERT_TRUE(take_within_5s(cmd, [&](const geometry_msgs_msg_dds__Twist_& t) {
     EXPECT_EQ(t.linear_.x_, 0.4);
@@ -137,7 +141,7 @@ TEST(DdsPublisher, AFailedCycleSaysWhyAndEmptyTopicsAreOff) {
   hd::Reader<geometry_msgs_msg_dds__Twist_> cmd;
   hd::Reader<nav_msgs_msg_dds__Path_> global;
   hd::Reader<hanav_msgs_msg_dds__PlannerStatus_> status;
-  ASSERT_TRUE(cmd.open(viewer, "rt/cmd_vel"));
+  ASSERT_TRUE(cmd.open(viewer, "rt/hanav/cmd_vel"));
   ASSERT_TRUE(global.open(viewer, "rt/hanav/global_plan"));
   ASSERT_TRUE(status.open(viewer, "rt/hanav/status"));
   ASSERT_TRUE(matched_within_5s(global) && matched_within_5s(status));
@@ -179,6 +183,8 @@ TEST(RosConversions, TimeQuaternionAndColour) {
   EXPECT_EQ(t.nanosec_, 0u);
   EXPECT_EQ(ros::to_time(-1.0).sec_, 0);
   EXPECT_EQ(ros::to_time(std::nan("")).sec_, 0);
+  EXPECT_EQ(ros::time_colour(std::numeric_limits<double>::infinity(), 5.0).r_, ros::time_colour(5.0, 5.0).r_);
+  EXPECT_EQ(ros::time_colour(std::nan(""), 5.0).r_, ros::time_colour(0.0, 5.0).r_);
   const auto q = ros::to_quaternion(3.141592653589793);
   EXPECT_NEAR(q.z_, 1.0, 1e-12);
   EXPECT_NEAR(q.w_, 0.0, 1e-12);

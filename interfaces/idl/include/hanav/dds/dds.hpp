@@ -72,8 +72,10 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
-// A domain participant. The first participant of a domain id in this process sets the domain's
-// configuration (`config`: Cyclone XML, or file names); later ones on the same id share it.
+// A domain participant. `config` is Cyclone XML text, a file path or a file:// URI; it must have a
+// <Domain Id="any"> or <Domain Id="<domain_id>"> (else Cyclone would quietly use its defaults: every
+// interface, multicast). The first participant of a domain id in this process sets the domain's
+// configuration; later ones on the same id share it, whatever `config` they pass.
 class Participant {
  public:
   Status open(std::uint32_t domain_id, std::string_view config = kLoopbackConfig);
