@@ -71,11 +71,12 @@ set_tests_properties(solver_scenarios_test PROPERTIES LABELS scenario)
 add_dependencies(solver_scenarios_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation
                  hanav_lm hanav_ceres hanav_ipopt hanav_velocity hanav_acceleration hanav_kinematics_diff_drive
                  hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
-# `hanav run` with a dds_publisher sink read by this process (domain 108).
+# `hanav run` with a dds_publisher sink read by this process, and with a dds_goal source this
+# process sends a goal to (domains: tests/README.md).
 hanav_unit_test(dds_run_test scenarios/dds_run_test.cpp)
 target_link_libraries(dds_run_test PRIVATE hanav::dds)
 set_tests_properties(dds_run_test PROPERTIES LABELS scenario)
-add_dependencies(dds_run_test hanav_dds_publisher)
+add_dependencies(dds_run_test hanav_dds_publisher hanav_dds_goal)
 hanav_unit_test(hateb_scenarios_test scenarios/hateb_scenarios_test.cpp)
 target_link_libraries(hateb_scenarios_test PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(hateb_scenarios_test PROPERTIES LABELS scenario)

@@ -113,9 +113,12 @@ Status Pipeline::build(const PipelineSpec& spec, const PluginRegistry& registry,
         p->mode_policies_[id] = std::move(policy);
         break;
       }
-      case NodeKind::kSource:
-        return Status::not_implemented(fmt::format("node '{}': {} nodes arrive with the DDS work (a later issue); this "
-                                                   "build can validate them but not run them", id, to_string(node.kind)));
+      case NodeKind::kSource: {
+        PluginPtr<Source> source;
+        if (Status s = create_configured(registry, as_use, p->spec_.robot, p->hosts_, source); !s) return s;
+        p->sources_[id] = std::move(source);
+        break;
+      }
     }
   }
   out = std::move(p);
@@ -169,11 +172,19 @@ std::string Pipeline::first_node(NodeKind kind) const {
   return {};
 }
 
-std::vector<std::pair<std::string, Sink*>> Pipeline::sinks() {
-  std::vector<std::pair<std::string, Sink*>> out;
-  for (const auto& id : spec_.order)
-    if (auto it = sinks_.find(id); it != sinks_.end()) out.emplace_back(id, it->second.get());
+namespace {
+template <class T>
+std::vector<std::pair<std::string, T*>> in_order(const std::vector<std::string>& order,
+                                                 const std::map<std::string, PluginPtr<T>>& nodes) {
+  std::vector<std::pair<std::string, T*>> out;
+  for (const auto& id : order)
+    if (auto it = nodes.find(id); it != nodes.end()) out.emplace_back(id, it->second.get());
   return out;
 }
+}  // namespace
+
+std::vector<std::pair<std::string, Sink*>> Pipeline::sinks() { return in_order(spec_.order, sinks_); }
+
+std::vector<std::pair<std::string, Source*>> Pipeline::sources() { return in_order(spec_.order, sources_); }
 
 }  // namespace hanav::framework

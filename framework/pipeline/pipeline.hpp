@@ -1,8 +1,7 @@
 // A pipeline built from a validated PipelineSpec: plugin instances created and configured.
 //
-// This host builds costmap, predictors, global_planner, mode_policy, band_planner, driver and sink
-// nodes. Source nodes arrive with the DDS work; building a pipeline that contains one fails with
-// kNotImplemented naming the node.
+// This host builds every node kind: costmap, predictors, global_planner, mode_policy, band_planner,
+// driver, source and sink.
 #pragma once
 
 #include <map>
@@ -20,6 +19,7 @@
 #include "hanav/mode_policy.hpp"
 #include "hanav/predictor.hpp"
 #include "hanav/sink.hpp"
+#include "hanav/source.hpp"
 
 namespace hanav::framework {
 
@@ -50,6 +50,8 @@ class Pipeline {
   [[nodiscard]] std::string first_node(NodeKind kind) const;
   // Every sink, in topological order.
   std::vector<std::pair<std::string, Sink*>> sinks();
+  // Every source, in topological order.
+  std::vector<std::pair<std::string, Source*>> sources();
 
  private:
   explicit Pipeline(PipelineSpec spec) : spec_(std::move(spec)) {}
@@ -58,6 +60,7 @@ class Pipeline {
   std::map<std::string, std::unique_ptr<LayeredCostmap>> costmaps_;
   std::map<std::string, PluginPtr<GlobalPlanner>> planners_;
   std::map<std::string, PluginPtr<Sink>> sinks_;
+  std::map<std::string, PluginPtr<Source>> sources_;
   std::map<std::string, PluginPtr<Driver>> drivers_;
   std::map<std::string, PluginPtr<ModePolicy>> mode_policies_;
   std::map<std::string, std::unique_ptr<optim::BandPlanner>> band_planners_;

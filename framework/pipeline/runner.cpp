@@ -48,6 +48,7 @@ Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::
   for (const std::string& id : spec.order)
     if (LayeredCostmap* c = pipeline.costmap(id)) r->costmaps_.push_back(c);
   r->sinks_ = pipeline.sinks();
+  r->sources_ = pipeline.sources();
   out = std::move(r);
   return Status::ok();
 }
@@ -96,8 +97,19 @@ void PipelineRunner::predict(const WorldSnapshot& world, std::span<const Predict
   prediction_->run(world, assignments, context);
 }
 
-CycleResult PipelineRunner::cycle(const WorldSnapshot& world) {
+const WorldSnapshot& PipelineRunner::poll_sources(const WorldSnapshot& world) {
+  if (sources_.empty()) return world;
+  polled_ = world;
+  // A non-ok status is stale or refused data (dds_humans then leaves no humans rather than old ones;
+  // dds_goal keeps the last valid goal). The cycle goes on with what the sources left; the statuses
+  // are not kept yet (issue #11: `hanav live` counts and publishes them).
+  for (auto& [id, source] : sources_) guarded(id, [&] { return source->poll(world.time, polled_); });
+  return polled_;
+}
+
+CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
   const auto t0 = std::chrono::steady_clock::now();
+  const WorldSnapshot& world = poll_sources(input);
   CycleResult result;
   const auto finish = [&](Status status) {
     result.status = std::move(status);

@@ -2,7 +2,9 @@
 // the simulator calls it at the pipeline's rate on simulated time, `hanav live` will call it on the
 // wall clock.
 //
-// A cycle: take a new navigation goal from the world when it brings one; update every costmap node
+// A cycle: let every source node fill its part of a copy of the world (humans, goal, odometry; the
+// cycle goes on whatever a source reports, with what it left in the world); take a new
+// navigation goal from the world when it brings one; update every costmap node
 // (the layers see the humans as the mode policy last assessed them); run the mode policy (ModeStep:
 // mode, banded humans, predictor per human, goal override) when the pipeline has one; plan a global
 // path to the goal (or the policy's override) when it is new, when the last one is older than
@@ -43,7 +45,7 @@ class PipelineRunner {
   static Status create(Pipeline& pipeline, RunnerSettings settings, std::unique_ptr<PipelineRunner>& out);
 
   void set_goal(const Pose2D& goal);
-  CycleResult cycle(const WorldSnapshot& world);
+  CycleResult cycle(const WorldSnapshot& input);
   Status flush_sinks();
 
   [[nodiscard]] const Path& global_path() const { return global_path_; }
@@ -60,6 +62,8 @@ class PipelineRunner {
 
  private:
   PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
+  // `world`, or a copy that every source has filled in.
+  const WorldSnapshot& poll_sources(const WorldSnapshot& world);
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
   void predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
@@ -80,6 +84,8 @@ class PipelineRunner {
   LayeredCostmap* predict_costmap_ = nullptr;
   std::vector<HumanPrediction> human_trajectories_;
   std::vector<std::pair<std::string, Sink*>> sinks_;
+  std::vector<std::pair<std::string, Source*>> sources_;
+  WorldSnapshot polled_;  // the world with the sources' data (reused)
   std::optional<Pose2D> goal_;
   bool need_plan_ = true;
   double last_plan_time_ = -1e300;

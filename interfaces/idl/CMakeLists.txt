@@ -8,7 +8,7 @@ find_package(CycloneDDS 0.10 REQUIRED)
 idlc_generate(TARGET hanav_dds_idl FILES ros_msgs.idl hanav_msgs.idl
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} DEFAULT_EXTENSIBILITY final)
 
-add_library(hanav_dds STATIC dds.cpp)
+add_library(hanav_dds STATIC dds.cpp ros_conversions.cpp)
 add_library(hanav::dds ALIAS hanav_dds)
 target_link_libraries(hanav_dds PUBLIC hanav::interfaces CycloneDDS::ddsc PRIVATE hanav_dds_idl)
 get_target_property(_hanav_idl_dir hanav_dds_idl INTERFACE_INCLUDE_DIRECTORIES)

@@ -4,7 +4,9 @@
 // a ROS 2 node would: the types match, nearly every cycle arrives, the commands are the commands the
 // run logged (steps.csv) in order, the plans lead from the robot to the goal, the human's band is a
 // coloured line, and the status carries the modes.
-// Loopback only, domain 108 (tests/README.md).
+// And a goal sent on rt/goal_pose (as RViz2's "2D Goal Pose") to a `hanav run` with a `dds_goal`
+// source node (waiting for this process's writer) replaces the scenario's goal: the robot ends there.
+// Loopback only, domains 108 and 115 (tests/README.md).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -138,6 +140,49 @@ TEST(DdsRun, AnotherProcessReadsTheCommandsAndModesOfARun) {
   EXPECT_GT(coloured_lines, 0) << "human 1's band, coloured by time";
   EXPECT_TRUE(modes.contains("DualBand")) << "the run bands the human";
   for (const std::string& m : modes) EXPECT_TRUE(m == "SingleBand" || m == "DualBand" || m == "VelObs" || m == "Backoff") << m;
+}
+
+TEST(DdsRun, AGoalOnGoalPoseTakesTheRobotThere) {
+  namespace hd = hanav::dds;
+  hd::Participant rviz;
+  ASSERT_TRUE(rviz.open(115));
+  hd::Writer<geometry_msgs_msg_dds__PoseStamped_> writer;
+  ASSERT_TRUE(writer.open(rviz, "rt/goal_pose"));
+  const fs::path out = fs::path(::testing::TempDir()) / "dds_goal_run";
+  fs::remove_all(out);
+  std::atomic<bool> done{false};
+  hanav::testing::CliResult result;
+  std::thread run([&] {
+    result = run_hanav("run " + kSource + "/configs/scenarios/open_space.yaml --pipeline " + kSource +
+                       "/configs/pipelines/cohan.yaml --set pipeline.nodes.goal_in.kind=source"
+                       " --set pipeline.nodes.goal_in.plugin=dds_goal --set pipeline.nodes.goal_in.params.domain=115"
+                       " --set pipeline.nodes.goal_in.params.wait_for_writers_s=20"
+                       " --out " + out.string());
+    done = true;
+  });
+  char map[] = "map";
+  geometry_msgs_msg_dds__PoseStamped_ goal{};
+  goal.header_.frame_id_ = map;
+  goal.pose_.position_ = {6.0, 10.0, 0.0};  // the scenario's goal is (12, 6)
+  goal.pose_.orientation_ = {0.0, 0.0, std::sin(0.25 * 3.141592653589793), std::cos(0.25 * 3.141592653589793)};
+  bool written = true;
+  while (!done) {  // volatile: repeat until the run has it, as a user clicking again would
+    written = written && writer.write(goal).is_ok();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  run.join();
+  EXPECT_TRUE(written);
+  // The scenario's goal is never reached, so `expect: success` fails: exit 1, the run complete.
+  EXPECT_EQ(result.exit_code, 1) << result.out;
+  std::ifstream steps(out / "steps.csv");
+  std::string line, last;
+  while (std::getline(steps, line)) last = line;
+  std::stringstream row(last);
+  std::string cell[4];
+  for (std::string& c : cell) std::getline(row, c, ',');
+  EXPECT_NEAR(std::stod(cell[1]), 6.0, 0.25) << last;
+  EXPECT_NEAR(std::stod(cell[2]), 10.0, 0.25) << last;
+  EXPECT_NEAR(std::stod(cell[3]), 1.5707963267948966, 0.15) << last;  // the goal's heading, within the yaw tolerance
 }
 
 }  // namespace

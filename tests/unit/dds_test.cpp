@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "hanav/dds/dds.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 
 namespace {
@@ -211,6 +214,34 @@ TEST(Dds, AConfigurationCycloneRefusesIsAnErrorAndNoParticipant) {
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("refused the configuration of domain 109"), std::string::npos) << s.message();
   EXPECT_FALSE(p.is_open());
+}
+
+}  // namespace
+
+namespace {
+
+TEST(DdsRosConversions, TimeQuaternionYawAndColour) {
+  const auto t = hd::to_time(1.9999999999);
+  EXPECT_EQ(t.sec_, 2);
+  EXPECT_EQ(t.nanosec_, 0u);
+  EXPECT_EQ(hd::to_time(-1.0).sec_, 0);
+  EXPECT_EQ(hd::to_time(std::nan("")).sec_, 0);
+  EXPECT_EQ(hd::time_colour(std::numeric_limits<double>::infinity(), 5.0).r_, hd::time_colour(5.0, 5.0).r_);
+  EXPECT_EQ(hd::time_colour(std::nan(""), 5.0).r_, hd::time_colour(0.0, 5.0).r_);
+  const auto q = hd::to_quaternion(3.141592653589793);
+  EXPECT_NEAR(q.z_, 1.0, 1e-12);
+  EXPECT_NEAR(q.w_, 0.0, 1e-12);
+  const auto early = hd::time_colour(0.0, 5.0), late = hd::time_colour(50.0, 5.0);
+  EXPECT_LT(early.r_, late.r_);
+  EXPECT_EQ(late.g_, hd::time_colour(5.0, 5.0).g_);  // clamped at the span
+  EXPECT_EQ(early.a_, 1.0f);
+  // yaw_of: any length, any yaw; NaN for a zero quaternion.
+  for (const double yaw : {0.0, 1.0, 1.5707963267948966, -2.5, 3.0}) {
+    geometry_msgs_msg_dds__Quaternion_ q2 = hd::to_quaternion(yaw);
+    q2 = {2.0 * q2.x_, 2.0 * q2.y_, 2.0 * q2.z_, 2.0 * q2.w_};
+    EXPECT_NEAR(hd::yaw_of(q2), yaw, 1e-12) << yaw;
+  }
+  EXPECT_TRUE(std::isnan(hd::yaw_of({0.0, 0.0, 0.0, 0.0})));
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 hanav_plugin(dds_publisher
-  SOURCES dds_publisher_sink.cpp ros_conversions.cpp
+  SOURCES dds_publisher_sink.cpp
   ENTRY plugin.cpp
   LIBRARIES hanav::dds
   TESTS test/dds_publisher_test.cpp)

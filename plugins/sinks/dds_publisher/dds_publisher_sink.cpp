@@ -5,7 +5,7 @@
 #include <string>
 #include <thread>
 
-#include "ros_conversions.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 
 namespace hanav::plugins {
 
@@ -119,15 +119,15 @@ double offset_of(const TimedPose& p) { return p.t; }
 template <class Poses>
 void DdsPublisherSink::fill_path(const Poses* poses, double time, std::vector<geometry_msgs_msg_dds__PoseStamped_>& store,
                                  nav_msgs_msg_dds__Path_& msg) {
-  msg.header_.stamp_ = ros::to_time(time);
+  msg.header_.stamp_ = dds::to_time(time);
   msg.header_.frame_id_ = text(frame_id_);
   store.clear();
   if (poses != nullptr) {
     for (const auto& p : *poses) {
       geometry_msgs_msg_dds__PoseStamped_ pose{};
-      pose.header_.stamp_ = ros::to_time(time + offset_of(p));
+      pose.header_.stamp_ = dds::to_time(time + offset_of(p));
       pose.header_.frame_id_ = text(frame_id_);
-      pose.pose_ = ros::to_pose(pose_of(p));
+      pose.pose_ = dds::to_pose(pose_of(p));
       store.push_back(pose);
     }
   }
@@ -146,7 +146,7 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
   std::size_t next = 0;  // the next human trajectory to look at
   for (std::size_t m = 0; m <= n; ++m) {
     visualization_msgs_msg_dds__Marker_& marker = markers_[m];
-    marker.header_.stamp_ = ros::to_time(cycle.time);
+    marker.header_.stamp_ = dds::to_time(cycle.time);
     marker.header_.frame_id_ = text(frame_id_);
     marker.ns_ = text(ns_);
     marker.texture_resource_ = marker.text_ = marker.mesh_resource_ = text(empty_);
@@ -164,7 +164,7 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
     colours.clear();
     for (const TimedPose& p : human.path) {
       points.push_back({p.pose.x, p.pose.y, 0.0});
-      colours.push_back(ros::time_colour(p.t, colour_span_s_));
+      colours.push_back(dds::time_colour(p.t, colour_span_s_));
     }
     marker.id_ = human.human_id;
     marker.type_ = kLineStrip;
@@ -181,7 +181,7 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
 Status DdsPublisherSink::consume(const CycleOutput& cycle) {
   if (!participant_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": consume before configure"};
   Status first_failure;
-  if (cmd_vel_.is_open()) count(cmd_vel_.write(ros::to_twist(cycle.command)), first_failure);
+  if (cmd_vel_.is_open()) count(cmd_vel_.write(dds::to_twist(cycle.command)), first_failure);
   if (local_plan_.is_open()) {
     nav_msgs_msg_dds__Path_ msg{};
     fill_path(cycle.robot_trajectory, cycle.time, local_poses_, msg);
@@ -201,7 +201,7 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
   }
   if (status_.is_open()) {
     hanav_msgs_msg_dds__PlannerStatus_ msg{};
-    msg.header_.stamp_ = ros::to_time(cycle.time);
+    msg.header_.stamp_ = dds::to_time(cycle.time);
     msg.header_.frame_id_ = text(frame_id_);
     mode_text_ = to_string(cycle.mode);
     status_text_ = to_string(cycle.status.code());

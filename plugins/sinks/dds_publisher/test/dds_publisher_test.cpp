@@ -11,7 +11,6 @@
 
 #include "dds_publisher_sink.hpp"
 #include "hanav/dds/dds.hpp"
-#include "ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -174,24 +173,6 @@ TEST(DdsPublisher, BadParametersAndConsumeBeforeConfigureAreRefused) {
   const hanav::Status t = bad_topic.configure(params({{"domain", std::int64_t{107}}, {"status_topic", std::string("rt/bad name*")}}), host);
   EXPECT_FALSE(t) << "a topic name DDS refuses";
   EXPECT_NE(t.message().find("status_topic"), std::string::npos) << t.message();
-}
-
-TEST(RosConversions, TimeQuaternionAndColour) {
-  namespace ros = hanav::plugins::ros;
-  const auto t = ros::to_time(1.9999999999);
-  EXPECT_EQ(t.sec_, 2);
-  EXPECT_EQ(t.nanosec_, 0u);
-  EXPECT_EQ(ros::to_time(-1.0).sec_, 0);
-  EXPECT_EQ(ros::to_time(std::nan("")).sec_, 0);
-  EXPECT_EQ(ros::time_colour(std::numeric_limits<double>::infinity(), 5.0).r_, ros::time_colour(5.0, 5.0).r_);
-  EXPECT_EQ(ros::time_colour(std::nan(""), 5.0).r_, ros::time_colour(0.0, 5.0).r_);
-  const auto q = ros::to_quaternion(3.141592653589793);
-  EXPECT_NEAR(q.z_, 1.0, 1e-12);
-  EXPECT_NEAR(q.w_, 0.0, 1e-12);
-  const auto early = ros::time_colour(0.0, 5.0), late = ros::time_colour(50.0, 5.0);
-  EXPECT_LT(early.r_, late.r_);
-  EXPECT_EQ(late.g_, ros::time_colour(5.0, 5.0).g_);  // clamped at the span
-  EXPECT_EQ(early.a_, 1.0f);
 }
 
 }  // namespace

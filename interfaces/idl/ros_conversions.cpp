@@ -1,10 +1,11 @@
-#include "ros_conversions.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
-namespace hanav::plugins::ros {
+namespace hanav::dds {
 
 builtin_interfaces_msg_dds__Time_ to_time(double seconds) {
   if (!(seconds >= 0.0) || !std::isfinite(seconds) || seconds >= 2147483647.0) return {0, 0};
@@ -20,6 +21,12 @@ builtin_interfaces_msg_dds__Time_ to_time(double seconds) {
 
 geometry_msgs_msg_dds__Quaternion_ to_quaternion(double yaw) {
   return {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)};
+}
+
+double yaw_of(const geometry_msgs_msg_dds__Quaternion_& q) {
+  const double n2 = q.x_ * q.x_ + q.y_ * q.y_ + q.z_ * q.z_ + q.w_ * q.w_;
+  if (!(n2 > 1e-18) || !std::isfinite(n2)) return std::numeric_limits<double>::quiet_NaN();
+  return std::atan2(2.0 * (q.w_ * q.z_ + q.x_ * q.y_), q.w_ * q.w_ + q.x_ * q.x_ - q.y_ * q.y_ - q.z_ * q.z_);
 }
 
 geometry_msgs_msg_dds__Pose_ to_pose(const Pose2D& pose) {
@@ -45,4 +52,4 @@ std_msgs_msg_dds__ColorRGBA_ time_colour(double t, double span) {
   return {mix(0), mix(1), mix(2), 1.0f};
 }
 
-}  // namespace hanav::plugins::ros
+}  // namespace hanav::dds

@@ -1,0 +1,67 @@
+// What the DDS source plugins (dds_goal, dds_humans) share: the connection parameters (domain,
+// configuration, topic, reliability, depth) and opening the participant and the reader from them.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "hanav/dds/dds.hpp"
+#include "hanav/params.hpp"
+#include "hanav/plugin.hpp"
+
+namespace hanav::plugins::sources {
+
+// Adds domain, config, topic (default `topic`), reliable, depth, wait_for_writers_s to `schema`.
+inline void add_connection_params(ParamSchema& schema, const std::string& topic, bool reliable) {
+  schema.add(ParamSpec::integer("domain", 0)
+                 .range(0, static_cast<double>(dds::kMaxDomainId))
+                 .doc("DDS domain id (ROS_DOMAIN_ID; ROS 2's default is 0)"));
+  schema.add(ParamSpec::string("config", "")
+                 .doc("Cyclone DDS configuration (XML text or a file:// URI); empty: loopback only (configs/dds/loopback.xml)"));
+  schema.add(ParamSpec::string("topic", topic).doc("DDS topic (ROS 2 name with the rt/ prefix)"));
+  schema.add(ParamSpec::boolean("reliable", reliable).doc("RELIABLE or BEST_EFFORT (a reliable reader does not match a best-effort writer)"));
+  schema.add(ParamSpec::integer("depth", 10).range(1, 1000).doc("KEEP_LAST history depth"));
+  schema.add(ParamSpec::real("wait_for_writers_s", 0.0)
+                 .unit("s")
+                 .range(0.0, 60.0)
+                 .doc("configure waits up to this long for a writer of the topic (0: do not wait)"));
+}
+
+// Takes every sample waiting (Reader::take hands out at most kMaxBatch at a time), oldest first.
+template <class T, class F>
+void take_all(dds::Reader<T>& reader, F&& f) {
+  while (reader.take(f) >= dds::Reader<T>::kMaxBatch) {
+  }
+}
+
+// Opens `participant` and `reader` as the parameters say; errors name the instance.
+template <class T>
+Status open_connection(const Params& params, const std::string& instance, dds::Participant& participant,
+                       dds::Reader<T>& reader) {
+  const std::int64_t domain = params.integer("domain");
+  const std::int64_t depth = params.integer("depth");
+  if (domain < 0 || domain > dds::kMaxDomainId) {
+    return Status::invalid(instance + ": domain must be in 0.." + std::to_string(dds::kMaxDomainId));
+  }
+  if (depth < 1 || depth > 1000) return Status::invalid(instance + ": depth must be in 1..1000");
+  const std::string config = params.string("config");
+  const std::string topic = params.string("topic");
+  if (Status s = participant.open(static_cast<std::uint32_t>(domain), config.empty() ? dds::kLoopbackConfig : config);
+      !s) {
+    return Status(s.code(), instance + ": " + s.message());
+  }
+  if (Status s = reader.open(participant, topic, {params.boolean("reliable"), static_cast<std::int32_t>(depth), false});
+      !s) {
+    return Status(s.code(), instance + ": topic '" + topic + "': " + s.message());
+  }
+  const double wait_s = params.real("wait_for_writers_s");
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  while (wait_s > 0.0 && reader.matched_writers() < 1 && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return Status::ok();
+}
+
+}  // namespace hanav::plugins::sources
