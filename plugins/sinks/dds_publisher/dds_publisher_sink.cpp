@@ -5,6 +5,7 @@
 #include <string>
 #include <thread>
 
+#include "hanav/dds/participant_params.hpp"
 #include "hanav/dds/ros_conversions.hpp"
 
 namespace hanav::plugins {
@@ -20,11 +21,7 @@ char* text(std::string& s) { return s.data(); }
 
 ParamSchema DdsPublisherSink::schema() {
   ParamSchema schema;
-  schema.add(ParamSpec::integer("domain", 0)
-                 .range(0, static_cast<double>(dds::kMaxDomainId))
-                 .doc("DDS domain id (ROS_DOMAIN_ID; ROS 2's default is 0)"));
-  schema.add(ParamSpec::string("config", "")
-                 .doc("Cyclone DDS configuration (XML text or a file:// URI); empty: loopback only (configs/dds/loopback.xml)"));
+  dds::add_participant_params(schema);
   schema.add(ParamSpec::string("frame_id", "map").doc("frame of every stamped message"));
   // Not rt/cmd_vel by default: that is the robot base's topic, the driver's to write (the pepper
   // driver clamps and watches it). A simulated run publishing there would drive any base listening.
@@ -34,7 +31,7 @@ ParamSchema DdsPublisherSink::schema() {
   schema.add(ParamSpec::string("local_plan_topic", "rt/hanav/local_plan").doc("nav_msgs/Path; empty: off"));
   schema.add(ParamSpec::string("global_plan_topic", "rt/hanav/global_plan").doc("nav_msgs/Path; empty: off"));
   schema.add(ParamSpec::string("human_plans_topic", "rt/hanav/human_plans")
-                 .doc("visualization_msgs/MarkerArray of the humans' planned / predicted trajectories; empty: off"));
+                 .doc("visualization_msgs/MarkerArray of the human bands the planner optimised; empty: off"));
   schema.add(ParamSpec::string("status_topic", "rt/hanav/status").doc("hanav_msgs/PlannerStatus; empty: off"));
   schema.add(ParamSpec::boolean("reliable", true).doc("RELIABLE (ROS 2 default) or BEST_EFFORT"));
   schema.add(ParamSpec::integer("depth", 10).range(1, 1000).doc("KEEP_LAST history depth (ROS 2 default 10)"));
@@ -52,11 +49,6 @@ ParamSchema DdsPublisherSink::schema() {
 
 Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
   instance_ = std::string(host.instance_name());
-  const auto fail = [&](const Status& s) { return Status(s.code(), instance_ + ": " + s.message()); };
-  const std::int64_t domain = params.integer("domain");
-  if (domain < 0 || domain > dds::kMaxDomainId) {
-    return Status::invalid(instance_ + ": domain must be in 0.." + std::to_string(dds::kMaxDomainId));
-  }
   const std::int64_t depth = params.integer("depth");
   if (depth < 1 || depth > 1000) return Status::invalid(instance_ + ": depth must be in 1..1000");
   colour_span_s_ = params.real("colour_span_s");
@@ -65,11 +57,7 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
     return Status::invalid(instance_ + ": colour_span_s and line_width must be finite and > 0");
   }
   frame_id_ = params.string("frame_id");
-  const std::string config = params.string("config");
-  if (Status s = participant_.open(static_cast<std::uint32_t>(domain), config.empty() ? dds::kLoopbackConfig : config);
-      !s) {
-    return fail(s);
-  }
+  if (Status s = dds::open_participant(params, instance_, participant_); !s) return s;
   const dds::QosProfile qos{params.boolean("reliable"), static_cast<std::int32_t>(depth), false};
   const auto open = [&](auto& writer, const char* key) -> Status {
     const std::string topic = params.string(key);

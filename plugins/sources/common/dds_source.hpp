@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "hanav/dds/dds.hpp"
+#include "hanav/dds/participant_params.hpp"
 #include "hanav/params.hpp"
 #include "hanav/plugin.hpp"
 
@@ -15,11 +16,7 @@ namespace hanav::plugins::sources {
 
 // Adds domain, config, topic (default `topic`), reliable, depth, wait_for_writers_s to `schema`.
 inline void add_connection_params(ParamSchema& schema, const std::string& topic, bool reliable) {
-  schema.add(ParamSpec::integer("domain", 0)
-                 .range(0, static_cast<double>(dds::kMaxDomainId))
-                 .doc("DDS domain id (ROS_DOMAIN_ID; ROS 2's default is 0)"));
-  schema.add(ParamSpec::string("config", "")
-                 .doc("Cyclone DDS configuration (XML text or a file:// URI); empty: loopback only (configs/dds/loopback.xml)"));
+  dds::add_participant_params(schema);
   schema.add(ParamSpec::string("topic", topic).doc("DDS topic (ROS 2 name with the rt/ prefix)"));
   schema.add(ParamSpec::boolean("reliable", reliable).doc("RELIABLE or BEST_EFFORT (a reliable reader does not match a best-effort writer)"));
   schema.add(ParamSpec::integer("depth", 10).range(1, 1000).doc("KEEP_LAST history depth"));
@@ -40,18 +37,10 @@ void take_all(dds::Reader<T>& reader, F&& f) {
 template <class T>
 Status open_connection(const Params& params, const std::string& instance, dds::Participant& participant,
                        dds::Reader<T>& reader) {
-  const std::int64_t domain = params.integer("domain");
   const std::int64_t depth = params.integer("depth");
-  if (domain < 0 || domain > dds::kMaxDomainId) {
-    return Status::invalid(instance + ": domain must be in 0.." + std::to_string(dds::kMaxDomainId));
-  }
   if (depth < 1 || depth > 1000) return Status::invalid(instance + ": depth must be in 1..1000");
-  const std::string config = params.string("config");
   const std::string topic = params.string("topic");
-  if (Status s = participant.open(static_cast<std::uint32_t>(domain), config.empty() ? dds::kLoopbackConfig : config);
-      !s) {
-    return Status(s.code(), instance + ": " + s.message());
-  }
+  if (Status s = dds::open_participant(params, instance, participant); !s) return s;
   if (Status s = reader.open(participant, topic, {params.boolean("reliable"), static_cast<std::int32_t>(depth), false});
       !s) {
     return Status(s.code(), instance + ": topic '" + topic + "': " + s.message());
