@@ -48,6 +48,8 @@ include(interfaces/cmake/hanavPlugin.cmake)
 include(cmake/hanav_internal.cmake)
 add_subdirectory(framework)
 add_subdirectory(plugins)
+add_subdirectory(tools/fake_pepper)
+add_subdirectory(tools/fake_tracker)
 
 if(HANAV_BUILD_TESTS)
   add_subdirectory(tests)

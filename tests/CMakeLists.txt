@@ -77,6 +77,11 @@ hanav_unit_test(dds_run_test scenarios/dds_run_test.cpp)
 target_link_libraries(dds_run_test PRIVATE hanav::dds)
 set_tests_properties(dds_run_test PROPERTIES LABELS scenario)
 add_dependencies(dds_run_test hanav_dds_publisher hanav_dds_goal)
+# The live chain: fake_pepper + hanav live (configs/pipelines/pepper.yaml) + this process (tracker, RViz2).
+hanav_unit_test(live_test scenarios/live_test.cpp)
+target_link_libraries(live_test PRIVATE hanav::dds)
+target_compile_definitions(live_test PRIVATE FAKE_PEPPER_BINARY="$<TARGET_FILE:fake_pepper>")
+set_tests_properties(live_test PROPERTIES LABELS scenario)
 hanav_unit_test(hateb_scenarios_test scenarios/hateb_scenarios_test.cpp)
 target_link_libraries(hateb_scenarios_test PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(hateb_scenarios_test PROPERTIES LABELS scenario)
@@ -86,6 +91,9 @@ add_dependencies(hateb_scenarios_test hanav_sim_base hanav_ideal hanav_scripted 
                  hanav_inflation hanav_lm hanav_constant_velocity hanav_goal_bayes hanav_behind_robot hanav_external
                  hanav_cohan_modes hanav_fixed_mode hanav_human_safety hanav_human_visibility
                  ${term_plugins})
+add_dependencies(live_test fake_pepper hanav_pepper hanav_dds_humans hanav_dds_goal hanav_dds_publisher hanav_sim_base hanav_astar
+                 hanav_static_map hanav_inflation hanav_lm hanav_constant_velocity hanav_goal_bayes hanav_behind_robot
+                 hanav_external hanav_cohan_modes hanav_human_safety hanav_human_visibility ${term_plugins})
 # Scenario files with `expect:` (tests/scenarios/*/*.yaml): `hanav run FILE` exits 0 only when every
 # expectation holds. The plugins they need are those of hateb_scenarios_test (built before it).
 file(GLOB hanav_expect_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*/*.yaml)

@@ -74,6 +74,16 @@ struct PredictCommandOptions {
 };
 int run_predict(const GlobalOptions& options, const PredictCommandOptions& predict);
 
+struct LiveCommandOptions {
+  std::string pipeline;
+  std::vector<std::string> sets;  // key.path=value overrides of the pipeline
+  std::vector<double> goal;       // x y yaw; empty: the goal comes from a source (dds_goal)
+  double duration = 0.0;          // s; 0: until SIGINT/SIGTERM
+  bool stop_at_goal = false;      // end when the goal is reached
+  bool json = false;
+};
+int run_live(const GlobalOptions& options, const LiveCommandOptions& live);
+
 int run_not_yet(const std::string& command, const std::string& arrives_with);
 
 }  // namespace hanav::framework::app

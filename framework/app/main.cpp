@@ -78,22 +78,14 @@ int main(int argc, char** argv) {
   predict_cmd->add_option("--svg", prediction.svg, "write a picture of a few predictions of the first file");
   predict_cmd->add_flag("--json", prediction.json, "records {dataset, predictor, windows, ade_m, fde_m, ms_per_prediction}");
 
-  // Later issues: the commands exist now and say honestly what they wait for.
-  std::vector<std::string> rest;
-  struct Pending {
-    const char* name;
-    const char* help;
-    const char* arrives_with;
-  };
-  const Pending pending[] = {
-      {"live", "real-time operation with DDS sources and a driver", "the DDS and driver work (a later issue)"},
-  };
-  std::vector<CLI::App*> pending_cmds;
-  for (const auto& p : pending) {
-    auto* cmd = app.add_subcommand(p.name, p.help);
-    cmd->allow_extras();
-    pending_cmds.push_back(cmd);
-  }
+  hanav::framework::app::LiveCommandOptions live;
+  auto* live_cmd = app.add_subcommand("live", "run a pipeline on the wall clock with its DDS sources and driver (docs/live.md)");
+  live_cmd->add_option("pipeline", live.pipeline, "pipeline file (e.g. configs/pipelines/pepper.yaml)")->required();
+  live_cmd->add_option("--set", live.sets, "override key.path=value (repeatable)");
+  live_cmd->add_option("--goal", live.goal, "x y yaw (m, m, rad): a goal at start (else from a dds_goal source)")->expected(3);
+  live_cmd->add_option("--duration", live.duration, "stop after this long (s); default: until SIGINT/SIGTERM")->check(CLI::Range(0.0, 1e7));
+  live_cmd->add_flag("--stop-at-goal", live.stop_at_goal, "stop when the goal is reached");
+  live_cmd->add_flag("--json", live.json, "the run's statistics as one JSON document on standard output");
 
   try {
     app.parse(argc, argv);
@@ -115,8 +107,6 @@ int main(int argc, char** argv) {
   }
   if (eval_cmd->parsed()) return hanav::framework::app::run_eval(global, evaluation);
   if (predict_cmd->parsed()) return hanav::framework::app::run_predict(global, prediction);
-  for (std::size_t i = 0; i < pending_cmds.size(); ++i) {
-    if (pending_cmds[i]->parsed()) return hanav::framework::app::run_not_yet(pending[i].name, pending[i].arrives_with);
-  }
+  if (live_cmd->parsed()) return hanav::framework::app::run_live(global, live);
   return 2;
 }

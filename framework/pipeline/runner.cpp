@@ -98,13 +98,22 @@ void PipelineRunner::predict(const WorldSnapshot& world, std::span<const Predict
 }
 
 const WorldSnapshot& PipelineRunner::poll_sources(const WorldSnapshot& world) {
+  source_report_.clear();
   if (sources_.empty()) return world;
   polled_ = world;
   // A non-ok status is stale or refused data (dds_humans then leaves no humans rather than old ones;
   // dds_goal keeps the last valid goal). The cycle goes on with what the sources left; the statuses
-  // are not kept yet (issue #11: `hanav live` counts and publishes them).
-  for (auto& [id, source] : sources_) guarded(id, [&] { return source->poll(world.time, polled_); });
+  // go to the sinks (CycleOutput::sources) and to source_report().
+  for (auto& [id, source] : sources_) {
+    const Status s = guarded(id, [&] { return source->poll(world.time, polled_); });
+    if (!s) source_report_ += fmt::format("{}{}: {}", source_report_.empty() ? "" : "; ", id, s.message());
+  }
   return polled_;
+}
+
+void PipelineRunner::set_health(std::uint32_t overruns, std::string driver_status) {
+  overruns_ = overruns;
+  driver_status_ = std::move(driver_status);
 }
 
 CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
@@ -115,24 +124,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
     result.status = std::move(status);
     if (!result.status) result.command = Twist2D{};
     result.cycle_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    CycleOutput out;
-    out.time = world.time;
-    out.robot = world.robot;
-    out.command = result.command;
-    out.status = result.status;
-    out.mode = result.mode;
-    out.global_path = global_path_.empty() ? nullptr : &global_path_;
-    out.robot_trajectory = trajectory_.empty() ? nullptr : &trajectory_;
-    out.humans = world.humans;
-    out.human_trajectories = human_trajectories_;
-    out.solve_time_ms = result.cycle_ms;
-    out.goal_beliefs = prediction_->beliefs();
-    if (modes_->active()) {
-      out.banded_humans = modes_->decision().banded_humans;
-      out.assessments = modes_->decision().humans;
-      out.mode_reason = modes_->decision().reason;
-    }
-    for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
+    publish(world, result);
     return result;
   };
   // A new navigation goal may come with any world (a source, the simulator's goal changes).
@@ -189,6 +181,39 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
   result.command = plan.command;
   last_plan_ok_ = true;
   return finish(Status::ok());
+}
+
+void PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& result) {
+  CycleOutput out;
+  out.time = world.time;
+  out.robot = world.robot;
+  out.command = result.command;
+  out.status = result.status;
+  out.mode = result.mode;
+  out.global_path = global_path_.empty() ? nullptr : &global_path_;
+  out.robot_trajectory = trajectory_.empty() ? nullptr : &trajectory_;
+  out.humans = world.humans;
+  out.human_trajectories = human_trajectories_;
+  out.solve_time_ms = result.cycle_ms;
+  out.goal_beliefs = prediction_->beliefs();
+  if (modes_->active()) {
+    out.banded_humans = modes_->decision().banded_humans;
+    out.assessments = modes_->decision().humans;
+    out.mode_reason = modes_->decision().reason;
+  }
+  out.solver_iterations = result.solver_iterations;
+  out.overruns = overruns_;
+  out.sources = source_report_;
+  out.driver = driver_status_;
+  for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
+}
+
+void PipelineRunner::publish_stop(const WorldSnapshot& world, const std::string& reason) {
+  CycleResult stop;
+  stop.status = Status(StatusCode::kFailedPrecondition, reason);
+  trajectory_.clear();
+  human_trajectories_.clear();
+  publish(world, stop);
 }
 
 Status PipelineRunner::flush_sinks() {

@@ -14,6 +14,7 @@
 // throws.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,7 +46,13 @@ class PipelineRunner {
   static Status create(Pipeline& pipeline, RunnerSettings settings, std::unique_ptr<PipelineRunner>& out);
 
   void set_goal(const Pose2D& goal);
+  // What the clock and the base report, handed to the sinks with every later cycle (hanav live:
+  // overruns so far and the driver's last non-ok status; the simulator leaves them 0 and empty).
+  void set_health(std::uint32_t overruns, std::string driver_status);
   CycleResult cycle(const WorldSnapshot& input);
+  // Hands the sinks a last output with a zero command and `reason` as a failed-precondition status
+  // (hanav live on shutdown: viewers and bases that listen to the sinks see the stop); no plans.
+  void publish_stop(const WorldSnapshot& world, const std::string& reason);
   Status flush_sinks();
 
   [[nodiscard]] const Path& global_path() const { return global_path_; }
@@ -59,6 +66,8 @@ class PipelineRunner {
   // The mode policy's decision of the last cycle (SingleBand, nothing banded, without a policy).
   [[nodiscard]] const ModeDecision& mode_decision() const { return modes_->decision(); }
   [[nodiscard]] const optim::BandPlanner& band_planner() const { return *band_planner_; }
+  // The sources' non-ok statuses of the last cycle, "id: message; ..." (empty: every source ok).
+  [[nodiscard]] const std::string& source_report() const { return source_report_; }
 
  private:
   PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
@@ -67,6 +76,7 @@ class PipelineRunner {
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
   void predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
+  void publish(const WorldSnapshot& world, const CycleResult& result);  // the cycle output to every sink
 
   Pipeline& pipeline_;
   RunnerSettings settings_;
@@ -86,6 +96,9 @@ class PipelineRunner {
   std::vector<std::pair<std::string, Sink*>> sinks_;
   std::vector<std::pair<std::string, Source*>> sources_;
   WorldSnapshot polled_;  // the world with the sources' data (reused)
+  std::string source_report_;
+  std::uint32_t overruns_ = 0;
+  std::string driver_status_;
   std::optional<Pose2D> goal_;
   bool need_plan_ = true;
   double last_plan_time_ = -1e300;

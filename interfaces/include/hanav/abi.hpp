@@ -28,7 +28,7 @@ namespace hanav {
 
 inline constexpr std::uint32_t kAbiMagic = 0x56414e48;  // "HNAV"
 inline constexpr std::uint32_t kAbiMajor = 1;
-inline constexpr std::uint32_t kAbiMinor = 2;
+inline constexpr std::uint32_t kAbiMinor = 3;
 
 struct AbiDescriptor {
   std::uint32_t magic = 0;

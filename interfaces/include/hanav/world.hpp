@@ -6,6 +6,7 @@
 // receives them.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -96,6 +97,11 @@ struct CycleOutput {
   std::span<const int> banded_humans;             // humans planned jointly with the robot this cycle
   std::span<const HumanAssessment> assessments;   // the mode policy's view of each human (empty without one)
   std::string_view mode_reason;                   // the mode policy's one line (empty without one)
+  // ABI 1.3 (appended):
+  int solver_iterations = 0;                      // the band planner's solver iterations this cycle
+  std::uint32_t overruns = 0;                     // cycles that missed their deadline so far (hanav live; 0 in simulation)
+  std::string_view sources;                       // the sources' non-ok statuses this cycle, "id: message; ..." (empty: all ok)
+  std::string_view driver;                        // the driver's last non-ok status (hanav live; empty: healthy)
 };
 
 }  // namespace hanav

@@ -4,45 +4,15 @@
 #include <cmath>
 #include <string>
 
+#include "hanav/sdk/kinematics.hpp"
+
 namespace hanav::plugins {
 
 namespace {
 
 bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
 
-// `value` moved toward `target` by at most `max_change`.
-double approach(double value, double target, double max_change) {
-  return value + std::clamp(target - value, -max_change, max_change);
-}
-
-// sin(h) / h, accurate near 0 (Taylor series: 1 - h^2/6 + h^4/120, error below 1e-20 for |h| < 1e-4).
-double sinc(double h) {
-  if (std::abs(h) < 1e-4) {
-    const double h2 = h * h;
-    return 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
-  }
-  return std::sin(h) / h;
-}
-
 }  // namespace
-
-Pose2D integrate_twist(const Pose2D& pose, const Twist2D& twist, double dt) {
-  // A constant body twist moves along a circular arc (or a line when omega = 0). Its chord has
-  // length |v| * dt * sin(h) / h with h = omega * dt / 2 and points at heading theta + h, i.e. the
-  // body-frame displacement is rotated by theta + h and scaled by sinc(h): the closed form of
-  // x' = x + (vx (sin th' - sin th) + vy (cos th' - cos th)) / omega, and likewise for y
-  // (e.g. Siegwart, Nourbakhsh, Scaramuzza, "Introduction to Autonomous Mobile Robots", 2nd ed.,
-  // §5.2.4), written so that it stays accurate as omega -> 0.
-  const double h = 0.5 * twist.omega * dt;
-  const double scale = dt * sinc(h);
-  const double c = std::cos(pose.theta + h);
-  const double s = std::sin(pose.theta + h);
-  Pose2D out;
-  out.x = pose.x + scale * (c * twist.vx - s * twist.vy);
-  out.y = pose.y + scale * (s * twist.vx + c * twist.vy);
-  out.theta = normalize_angle(pose.theta + twist.omega * dt);
-  return out;
-}
 
 ParamSchema SimBaseDriver::schema() {
   ParamSchema schema;
@@ -130,10 +100,10 @@ void SimBaseDriver::step(double dt) {
   if (!reset_done_ || !std::isfinite(dt) || dt <= 0.0) return;
   if (state_.stamp - last_command_time_ > command_timeout_) command_ = Twist2D{};
   Twist2D& v = state_.velocity;
-  v.vx = approach(v.vx, command_.vx, limits_.acc_lim_x * dt);
-  v.vy = limits_.holonomic() ? approach(v.vy, command_.vy, limits_.acc_lim_y * dt) : 0.0;
-  v.omega = approach(v.omega, command_.omega, limits_.acc_lim_theta * dt);
-  state_.pose = integrate_twist(state_.pose, v, dt);
+  v.vx = sdk::approach(v.vx, command_.vx, limits_.acc_lim_x * dt);
+  v.vy = limits_.holonomic() ? sdk::approach(v.vy, command_.vy, limits_.acc_lim_y * dt) : 0.0;
+  v.omega = sdk::approach(v.omega, command_.omega, limits_.acc_lim_theta * dt);
+  state_.pose = sdk::integrate_twist(state_.pose, v, dt);
   state_.stamp += dt;
 }
 

@@ -11,7 +11,7 @@
 // - `step(dt)`: the watchdog first: when the last `send` is older than `command_timeout` on the
 //   base's own clock, the command becomes zero. Then each body velocity axis moves toward the
 //   command by at most acc_lim_{x,y,theta} * dt, and the pose integrates that new body twist,
-//   constant over dt, exactly (an arc; see `integrate_twist`). The clock advances by dt.
+//   constant over dt, exactly (an arc; see `hanav::sdk::integrate_twist`). The clock advances by dt.
 // - `stop()`: the command becomes zero; the base then decelerates within its acceleration limits
 //   over the next steps (as a real base does), unless `stop_immediately`, which also zeroes the
 //   velocity at once. A later `send` resumes.
@@ -26,10 +26,6 @@
 #include "hanav/params.hpp"
 
 namespace hanav::plugins {
-
-// The pose reached from `pose` after moving with the body-frame twist `twist` for `dt` seconds
-// (exact for a constant twist: a straight line when omega = 0, an arc otherwise).
-Pose2D integrate_twist(const Pose2D& pose, const Twist2D& twist, double dt);
 
 class SimBaseDriver final : public Driver {
  public:

@@ -194,15 +194,18 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
     mode_text_ = to_string(cycle.mode);
     status_text_ = to_string(cycle.status.code());
     message_text_.assign(cycle.status ? cycle.mode_reason : std::string_view(cycle.status.message()));
+    // What the sources and the base reported (ABI 1.3): stale humans, refused samples, a watchdog stop.
+    if (!cycle.sources.empty()) message_text_.append(" | sources: ").append(cycle.sources);
+    if (!cycle.driver.empty()) message_text_.append(" | driver: ").append(cycle.driver);
     msg.mode_ = text(mode_text_);
     msg.status_ = text(status_text_);
     msg.message_ = text(message_text_);
     banded_.assign(cycle.banded_humans.begin(), cycle.banded_humans.end());
     msg.banded_human_ids_._buffer = banded_.data();
     msg.banded_human_ids_._length = msg.banded_human_ids_._maximum = static_cast<std::uint32_t>(banded_.size());
-    msg.solver_iterations_ = -1;  // not in CycleOutput yet
+    msg.solver_iterations_ = cycle.solver_iterations;
     msg.cycle_time_ms_ = cycle.solve_time_ms;  // the cycle before the sinks
-    msg.overruns_ = 0;
+    msg.overruns_ = cycle.overruns;
     count(status_.write(msg), first_failure);
   }
   ++cycles_;

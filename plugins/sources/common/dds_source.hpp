@@ -26,11 +26,10 @@ inline void add_connection_params(ParamSchema& schema, const std::string& topic,
                  .doc("configure waits up to this long for a writer of the topic (0: do not wait)"));
 }
 
-// Takes every sample waiting (Reader::take hands out at most kMaxBatch at a time), oldest first.
+// Takes every sample waiting, oldest first (dds::Reader::take_all).
 template <class T, class F>
 void take_all(dds::Reader<T>& reader, F&& f) {
-  while (reader.take(f) >= dds::Reader<T>::kMaxBatch) {
-  }
+  reader.take_all(f);
 }
 
 // Opens `participant` and `reader` as the parameters say; errors name the instance.

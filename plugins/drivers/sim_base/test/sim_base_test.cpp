@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "hanav/sdk/kinematics.hpp"
 #include "sim_base_driver.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -19,7 +20,7 @@ using hanav::RobotState;
 using hanav::Status;
 using hanav::StatusCode;
 using hanav::Twist2D;
-using hanav::plugins::integrate_twist;
+using hanav::sdk::integrate_twist;
 using hanav::plugins::SimBaseDriver;
 using hanav::testing::ParamOverride;
 constexpr double kPi = std::numbers::pi;

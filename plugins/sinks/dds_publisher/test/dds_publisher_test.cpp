@@ -46,6 +46,10 @@ struct Cycle {
     out.banded_humans = banded;
     out.mode_reason = "DualBand: humans 4, 9 visible within 10 m";
     out.solve_time_ms = 3.5;
+    out.solver_iterations = 17;
+    out.overruns = 2;
+    out.sources = "humans: stale humans (last 0.8 s ago)";
+    out.driver = "pepper: watchdog: no plan for 0.6 s, zero sent";
   }
 };
 
@@ -119,11 +123,14 @@ TEST(DdsPublisher, EveryTopicCarriesTheCycle) {
   ASSERT_TRUE(take_within_5s(status, [&](const hanav_msgs_msg_dds__PlannerStatus_& s) {
     EXPECT_STREQ(s.mode_, "DualBand");
     EXPECT_STREQ(s.status_, "ok");
-    EXPECT_STREQ(s.message_, "DualBand: humans 4, 9 visible within 10 m");
+    EXPECT_STREQ(s.message_,
+                 "DualBand: humans 4, 9 visible within 10 m | sources: humans: stale humans (last 0.8 s ago) | driver: "
+                 "pepper: watchdog: no plan for 0.6 s, zero sent");
     ASSERT_EQ(s.banded_human_ids_._length, 2u);
     EXPECT_EQ(s.banded_human_ids_._buffer[1], 9);
     EXPECT_EQ(s.cycle_time_ms_, 3.5);
-    EXPECT_EQ(s.solver_iterations_, -1);
+    EXPECT_EQ(s.solver_iterations_, 17);
+    EXPECT_EQ(s.overruns_, 2u);
   }));
 }
 
@@ -150,6 +157,8 @@ TEST(DdsPublisher, AFailedCycleSaysWhyAndEmptyTopicsAreOff) {
   c.out.status = hanav::Status::no_solution("no path from start to goal");
   c.out.global_path = nullptr;
   c.out.command = {};
+  c.out.sources = {};
+  c.out.driver = {};  // all healthy: the message is the status's alone
   ASSERT_TRUE(sink.consume(c.out));
   ASSERT_TRUE(take_within_5s(status, [&](const hanav_msgs_msg_dds__PlannerStatus_& s) {
     EXPECT_STREQ(s.status_, "no_solution");

@@ -159,6 +159,12 @@ class Reader {
     dds_return_loan(reader_.handle(), samples, taken);
     return valid;
   }
+  // Takes every sample waiting, oldest first (take() hands out at most kMaxBatch at a time).
+  template <class F>
+  void take_all(F&& f) {
+    while (take(f) >= kMaxBatch) {
+    }
+  }
   // Writers matched now; negative on error.
   [[nodiscard]] int matched_writers() const {
     dds_subscription_matched_status_t status{};

@@ -1,0 +1,117 @@
+# CoHAN on a SoftBank Pepper (issue #11; docs/live.md): `hanav live configs/pipelines/pepper.yaml`.
+# The planner is configs/pipelines/cohan.yaml with Pepper's profile (omnidirectional, 0.55 m/s,
+# 2.0 rad/s, footprint 0.25 m; configs/robots/pepper.yaml). Without a robot, run tools/fake_pepper
+# beside it. Everything is on DDS domain 0 over loopback (configs/dds/loopback.xml); for a robot on
+# the network give every DDS node `config:` a Cyclone file with its interface and peers
+# (docs/ros2.md), e.g. --set pipeline.nodes.driver.params.config=file:///etc/hanav/cyclone.xml.
+# The map: CoHAN's LAAS ADREAM lab; for another place give static_map your map_server YAML.
+#
+hanav_pipeline: 1
+name: pepper
+description: CoHAN on a SoftBank Pepper through naoqi_driver2 (hanav live) - humans and goal from DDS, plans published on DDS
+rate_hz: 10
+robot: {profile: pepper}
+nodes:
+  global_costmap:
+    kind: costmap
+    layers:
+      - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
+      - {plugin: inflation, params: {inflation_radius: 0.6, cost_scaling_factor: 5.0}}
+      # static humans (the policy's marks of the previous cycle). body: the disc where the robot
+      # would touch one is inscribed (253), so no global path runs through a standing person
+      # (hanav; in CoHAN the Gaussian peaks at 150 and the laser does not see humans).
+      - {plugin: human_safety, params: {body: true}}
+      - {plugin: human_visibility}
+  global_planner: {plugin: astar, inputs: {costmap: global_costmap}}
+  local_costmap:
+    kind: costmap
+    params: {rolling_window: true, width: 10, height: 10, resolution: 0.05}
+    layers:
+      - {plugin: static_map, params: {map: ../maps/laas_adream.yaml}}
+      - {plugin: inflation, params: {inflation_radius: 0.4}}
+      - {plugin: human_safety, params: {body: true}}
+      - {plugin: human_visibility}
+  # The situation assessment (mission_spec.md §3): human states, visible candidates, the mode, the
+  # bands (the two nearest visible non-static humans), the predictor per band, the backoff.
+  modes:
+    kind: mode_policy
+    plugin: cohan_modes
+    inputs: {costmap: local_costmap, path: global_planner}
+    params: {dual_band_predictor: behind, velobs_predictor: velocity}
+  # CoHAN's four predictors (mission_spec.md §4). `velocity` serves every human unless the band
+  # planner's `predictor` names another instance (try
+  # --set pipeline.nodes.local_planner.params.predictor=goal) or, with issue #10, the mode policy.
+  # Planning predictors use the global planner on the global costmap.
+  predictions:
+    kind: predictors
+    params: {horizon_s: 5.0, dt_s: 0.1, history_s: 3.2, default: velocity}
+    predictors:
+      velocity: {plugin: constant_velocity}
+      # Candidate goals: the scenario's (WorldSnapshot::candidate_goals); on the real ADREAM lab add
+      # CoHAN's list: goals_x: [1.5, 7.0, 9.0, 10.5, 1.5, 10.3, 8.5], goals_y: [2.0, 8.0, 12.5, 15.0, 15.0, 1.5, -4.5]
+      goal: {plugin: goal_bayes}
+      behind: {plugin: behind_robot}
+      external: {plugin: external}   # simulation: the scenario's waypoints and goal of each human
+  local_planner:
+    kind: band_planner
+    inputs: {costmap: local_costmap, path: global_planner, modes: modes, predictions: predictions}
+    params:
+      dt_ref: 0.3
+      dt_hysteresis: 0.1
+      max_samples: 100
+      inner_iterations: 5
+      outer_iterations: 4
+      penalty_epsilon: 0.1
+      # Backoff poses lie behind the robot: a band to them starts reversing instead of turning round.
+      allow_init_with_backwards_motion: true
+      # the bands are the mode policy's (human_bands applies only without one)
+    solver: {plugin: lm}
+    terms:
+      # the robot (teb_baseline)
+      - {plugin: velocity}
+      - {plugin: acceleration}
+      - {plugin: acceleration_start}
+      # Backoff: arrive at the backoff pose at rest (TEB's goal-acceleration edge): at full speed the
+      # base's own deceleration would carry the robot past the pose, into the wall beside it.
+      - {plugin: acceleration_goal, modes: [Backoff]}
+      - {plugin: kinematics_diff_drive, modes: [SingleBand, DualBand, VelObs]}
+      # Backoff: "the robot moves back slowly without showing its back" (the paper, §III-C): backward
+      # motion is not penalised and a holonomic robot may move sideways without turning (a diff-drive
+      # one keeps weight_nh), so the robot backs to its backoff pose instead of turning round.
+      - {plugin: kinematics_diff_drive, modes: [Backoff], params: {weight_forward_drive: 0.0, weight_nh_holonomic: 0.0}}
+      - {plugin: time_optimal}
+      - {plugin: obstacle, adaptive_weight: true, params: {min_obstacle_dist: 0.1}}
+      # Humans without a band; not while backing off: CoHAN drops every human from the plan in
+      # Backoff (no bands, humans filtered out of the laser; mission_spec.md §3.3 B7, §5), so the
+      # robot goes to its backoff pose and waits there instead of fleeing the human it lets pass.
+      # 0.3 m: CoHAN PR2's min_obstacle_dist (mission_spec.md §1.8), the clearance CoHAN's TEB keeps
+      # from every obstacle; centre to centre 0.34 + 0.3 + 0.3 = 0.94 m.
+      - {plugin: dynamic_obstacle, params: {min_obstacle_dist: 0.3}, modes: [SingleBand, DualBand, VelObs]}
+      # the human bands (HATEB human edges)
+      - {plugin: human_velocity}
+      - {plugin: human_acceleration}
+      - {plugin: human_acceleration_start}
+      - {plugin: human_time_optimal}
+      - {plugin: human_via_point}
+      - {plugin: human_obstacle, params: {min_obstacle_dist: 0.1}}
+      - {plugin: human_kinematics}
+      # social terms (CoHAN PR2 yaml)
+      - {plugin: human_robot_safety}
+      - {plugin: human_human_safety}
+      - {plugin: relative_velocity}
+      - {plugin: visibility}
+      - {plugin: ttc, enabled: false}
+      - {plugin: ttc_plus, enabled: false}
+  # The base: rt/cmd_vel out (what naoqi_driver2 turns into ALMotion.move), rt/naoqi_driver/odom in;
+  # move-config clamps, the watchdog (naoqi_driver2 has no command timeout) and safety-reflex
+  # detection (plugins/drivers/pepper/README.md). origin_x/y/yaw: where odometry started in the map.
+  driver:
+    plugin: pepper
+    inputs: {command: local_planner}
+    params: {domain: 0, plan_timeout_s: 0.5, odom_timeout_s: 0.5}
+  # The world from outside: the tracker's humans (e.g. an OptiTrack bridge at 10 Hz; stale after
+  # 0.5 s means absent) and RViz2's "2D Goal Pose".
+  humans_in: {kind: source, plugin: dds_humans, params: {domain: 0, stale_after_s: 0.5}}
+  goal_in: {kind: source, plugin: dds_goal, params: {domain: 0}}
+  # What the planner does, for RViz2 / ros2 topic echo (docs/ros2.md).
+  publish: {kind: sink, plugin: dds_publisher, params: {domain: 0}}

@@ -1,0 +1,196 @@
+// `hanav live PIPELINE`: the pipeline on the wall clock (docs/live.md). Every 1/rate_hz seconds:
+// read the base's odometry from the pipeline's driver node, run one PipelineRunner::cycle (the
+// sources bring humans, goal and odometry), send the command to the driver. A cycle that ends after
+// its deadline (the start of the next period) is an overrun: counted, handed to the sinks
+// (PlannerStatus.overruns), and the missed periods are skipped rather than run late. SIGINT and
+// SIGTERM end the loop; then the driver stops (a zero command), the sinks get a last output with a
+// zero command, and the statistics are printed (stderr; --json: one document on stdout).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "framework/app/commands.hpp"
+#include "framework/config/pipeline.hpp"
+#include "framework/core/log.hpp"
+#include "framework/pipeline/pipeline.hpp"
+#include "framework/pipeline/runner.hpp"
+#include "framework/plugin_host/guard.hpp"
+
+namespace hanav::framework::app {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int signal) { g_signal = signal; }
+
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct LiveStats {
+  long cycles = 0;
+  std::uint32_t overruns = 0;
+  long driver_faults = 0;   // cycles whose send or read_state failed
+  long source_faults = 0;   // cycles with a source's non-ok status
+  long failed_cycles = 0;   // cycles whose status was not ok (zero command)
+  std::vector<float> cycle_ms;
+  double goal_reached_at = -1.0;
+};
+
+double percentile(std::vector<float> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
+  PluginRegistry registry;
+  if (!load_plugins(options, registry)) return 1;
+  Diagnostics diagnostics;
+  std::vector<Override> overrides;
+  for (const auto& s : live.sets) {
+    Override o;
+    if (parse_override(s, o, diagnostics)) overrides.push_back(o);
+  }
+  auto spec = load_pipeline(live.pipeline, overrides, registry, diagnostics);
+  if (!spec) {
+    fmt::print(stderr, "{}", diagnostics.format());
+    return 1;
+  }
+  std::unique_ptr<Pipeline> pipeline;
+  if (Status s = Pipeline::build(*spec, registry, pipeline); !s) {
+    log::error("{}: {}", live.pipeline, s.message());
+    return s.code() == StatusCode::kNotImplemented ? 2 : 1;
+  }
+  std::unique_ptr<PipelineRunner> runner;
+  if (Status s = PipelineRunner::create(*pipeline, RunnerSettings{}, runner); !s) {
+    log::error("{}", s.message());
+    return 1;
+  }
+  Driver* driver = nullptr;
+  if (const std::string id = pipeline->first_node(NodeKind::kDriver); !id.empty()) {
+    driver = pipeline->driver(id);
+  } else {
+    log::warn("{}: no driver node: the commands go only to the sinks, the robot state only comes from sources", live.pipeline);
+  }
+  if (live.goal.size() == 3) runner->set_goal({live.goal[0], live.goal[1], live.goal[2]});
+
+  g_signal = 0;
+  struct sigaction action{};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+
+  const double period = 1.0 / spec->rate_hz;
+  const auto period_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+  log::info("live: {} at {} Hz{}", live.pipeline, spec->rate_hz,
+            live.duration > 0.0 ? fmt::format(" for {} s", live.duration) : std::string(" until SIGINT/SIGTERM"));
+  LiveStats stats;
+  stats.cycle_ms.reserve(static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0)));
+  WorldSnapshot world;
+  RobotState robot;
+  std::string driver_status;
+  const Clock::time_point t0 = Clock::now();
+  long k = 0;
+  std::string end = "stopped";
+  while (true) {
+    if (g_signal != 0) {
+      end = g_signal == SIGINT ? "SIGINT" : "SIGTERM";
+      break;
+    }
+    const Clock::time_point start = Clock::now();
+    const double t = seconds_between(t0, start);
+    if (live.duration > 0.0 && t >= live.duration) {
+      end = fmt::format("duration {} s", live.duration);
+      break;
+    }
+    world.time = t;
+    bool have_state = true;
+    if (driver != nullptr) {
+      bool read = false;
+      (void)guarded("driver", [&] {
+        read = driver->read_state(robot);
+        return Status::ok();
+      });
+      have_state = read;
+      if (!read) driver_status = "no odometry from the base (none yet or stale)";
+      world.robot = robot;
+    }
+    runner->set_health(stats.overruns, driver_status);
+    const CycleResult result = runner->cycle(world);
+    // Without the base's state the plan is of an old pose: hold still.
+    const Twist2D command = have_state ? result.command : Twist2D{};
+    if (driver != nullptr) {
+      const Status sent = guarded("driver", [&] { return driver->send(command, t); });
+      driver_status = sent ? (have_state ? std::string() : driver_status) : sent.message();
+      if (!sent || !have_state) ++stats.driver_faults;
+    }
+    ++stats.cycles;
+    if (!result.status) ++stats.failed_cycles;
+    if (!runner->source_report().empty()) ++stats.source_faults;
+    const Clock::time_point done = Clock::now();
+    if (stats.cycle_ms.size() < stats.cycle_ms.capacity())
+      stats.cycle_ms.push_back(static_cast<float>(std::chrono::duration<double, std::milli>(done - start).count()));
+    if (result.goal_reached && stats.goal_reached_at < 0.0) {
+      stats.goal_reached_at = t;
+      log::info("live: goal reached at {:.2f} s", t);
+      if (live.stop_at_goal) {
+        end = "goal reached";
+        break;
+      }
+    }
+    // The deadline is the start of the next period; a late cycle skips the periods it overran.
+    const Clock::time_point deadline = t0 + period_d * (k + 1);
+    if (done > deadline) {
+      ++stats.overruns;
+      k = static_cast<long>(seconds_between(t0, done) / period) + 1;
+    } else {
+      ++k;
+    }
+    std::this_thread::sleep_until(t0 + period_d * k);
+  }
+  // Shutdown: the base stops first, then everyone listening to the sinks hears it.
+  if (driver != nullptr) guarded("driver", [&] {
+      driver->stop();
+      return Status::ok();
+    });
+  world.time = seconds_between(t0, Clock::now());
+  runner->publish_stop(world, fmt::format("hanav live stopped ({}): zero command", end));
+  const Status flushed = runner->flush_sinks();
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+
+  const double on_time = stats.cycles > 0 ? 100.0 * (1.0 - static_cast<double>(stats.overruns) / static_cast<double>(stats.cycles)) : 0.0;
+  nlohmann::json j = {{"pipeline", live.pipeline},
+                      {"end", end},
+                      {"rate_hz", spec->rate_hz},
+                      {"duration_s", world.time},
+                      {"cycles", stats.cycles},
+                      {"overruns", stats.overruns},
+                      {"on_time_percent", on_time},
+                      {"failed_cycles", stats.failed_cycles},
+                      {"driver_faults", stats.driver_faults},
+                      {"source_faults", stats.source_faults},
+                      {"cycle_ms_p50", percentile(stats.cycle_ms, 0.5)},
+                      {"cycle_ms_p99", percentile(stats.cycle_ms, 0.99)},
+                      {"cycle_ms_max", stats.cycle_ms.empty() ? 0.0 : *std::max_element(stats.cycle_ms.begin(), stats.cycle_ms.end())},
+                      {"goal_reached_s", stats.goal_reached_at >= 0.0 ? nlohmann::json(stats.goal_reached_at) : nlohmann::json()}};
+  fmt::print(stderr,
+             "live: {} after {:.1f} s: {} cycles, {} overruns ({:.2f} % on time), {} failed, driver faults {}, source faults {}, "
+             "cycle p50 {:.2f} ms p99 {:.2f} ms\n",
+             end, world.time, stats.cycles, stats.overruns, on_time, stats.failed_cycles, stats.driver_faults, stats.source_faults,
+             j["cycle_ms_p50"].get<double>(), j["cycle_ms_p99"].get<double>());
+  if (!flushed) log::warn("live: {}", flushed.message());
+  if (live.json) fmt::print("{}\n", j.dump());
+  return 0;
+}
+
+}  // namespace hanav::framework::app
