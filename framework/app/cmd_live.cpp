@@ -37,7 +37,8 @@ struct LiveStats {
   long driver_faults = 0;   // cycles whose send or read_state failed
   long source_faults = 0;   // cycles with a source's non-ok status
   long failed_cycles = 0;   // cycles whose status was not ok (zero command)
-  std::vector<float> cycle_ms;
+  std::vector<float> cycle_ms;  // the whole period's work: odometry, cycle, sinks, send
+  std::vector<float> sink_ms;   // the sinks' share of it
   double goal_reached_at = -1.0;
 };
 
@@ -81,6 +82,23 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
     log::warn("{}: no driver node: the commands go only to the sinks, the robot state only comes from sources", live.pipeline);
   }
   if (live.goal.size() == 3) runner->set_goal({live.goal[0], live.goal[1], live.goal[2]});
+  // A simulated base (sim_base) is placed at --start and stepped on the wall clock; a real one
+  // cannot be placed (kNotImplemented) and ignores step.
+  bool simulated_base = false;
+  if (driver != nullptr) {
+    RobotState initial;
+    if (live.start.size() == 3) initial.pose = {live.start[0], live.start[1], live.start[2]};
+    const Status placed = guarded("driver", [&] { return driver->reset(initial); });
+    if (placed) {
+      simulated_base = true;
+      log::info("live: a simulated base at ({}, {}, {}), stepped on the wall clock", initial.pose.x, initial.pose.y, initial.pose.theta);
+    } else if (placed.code() != StatusCode::kNotImplemented) {
+      log::error("{}: driver: {}", live.pipeline, placed.message());
+      return 1;
+    } else if (live.start.size() == 3) {
+      log::warn("live: --start is ignored: the driver cannot place a real base ({})", placed.message());
+    }
+  }
 
   g_signal = 0;
   struct sigaction action{};
@@ -94,11 +112,13 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   log::info("live: {} at {} Hz{}", live.pipeline, spec->rate_hz,
             live.duration > 0.0 ? fmt::format(" for {} s", live.duration) : std::string(" until SIGINT/SIGTERM"));
   LiveStats stats;
+  stats.sink_ms.reserve(static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0)));
   stats.cycle_ms.reserve(static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0)));
   WorldSnapshot world;
   RobotState robot;
   std::string driver_status;
   const Clock::time_point t0 = Clock::now();
+  Clock::time_point last_step = t0;
   long k = 0;
   std::string end = "stopped";
   while (true) {
@@ -113,6 +133,10 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
       break;
     }
     world.time = t;
+    if (simulated_base) {
+      driver->step(seconds_between(last_step, start));
+      last_step = start;
+    }
     bool have_state = true;
     if (driver != nullptr) {
       bool read = false;
@@ -137,8 +161,10 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
     if (!result.status) ++stats.failed_cycles;
     if (!runner->source_report().empty()) ++stats.source_faults;
     const Clock::time_point done = Clock::now();
-    if (stats.cycle_ms.size() < stats.cycle_ms.capacity())
+    if (stats.cycle_ms.size() < stats.cycle_ms.capacity()) {
       stats.cycle_ms.push_back(static_cast<float>(std::chrono::duration<double, std::milli>(done - start).count()));
+      stats.sink_ms.push_back(static_cast<float>(result.sink_ms));
+    }
     if (result.goal_reached && stats.goal_reached_at < 0.0) {
       stats.goal_reached_at = t;
       log::info("live: goal reached at {:.2f} s", t);
@@ -181,13 +207,15 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
                       {"source_faults", stats.source_faults},
                       {"cycle_ms_p50", percentile(stats.cycle_ms, 0.5)},
                       {"cycle_ms_p99", percentile(stats.cycle_ms, 0.99)},
+                      {"sink_ms_p50", percentile(stats.sink_ms, 0.5)},
+                      {"sink_ms_p99", percentile(stats.sink_ms, 0.99)},
                       {"cycle_ms_max", stats.cycle_ms.empty() ? 0.0 : *std::max_element(stats.cycle_ms.begin(), stats.cycle_ms.end())},
                       {"goal_reached_s", stats.goal_reached_at >= 0.0 ? nlohmann::json(stats.goal_reached_at) : nlohmann::json()}};
   fmt::print(stderr,
              "live: {} after {:.1f} s: {} cycles, {} overruns ({:.2f} % on time), {} failed, driver faults {}, source faults {}, "
-             "cycle p50 {:.2f} ms p99 {:.2f} ms\n",
+             "cycle p50 {:.2f} ms p99 {:.2f} ms (sinks p50 {:.3f} ms)\n",
              end, world.time, stats.cycles, stats.overruns, on_time, stats.failed_cycles, stats.driver_faults, stats.source_faults,
-             j["cycle_ms_p50"].get<double>(), j["cycle_ms_p99"].get<double>());
+             j["cycle_ms_p50"].get<double>(), j["cycle_ms_p99"].get<double>(), j["sink_ms_p50"].get<double>());
   if (!flushed) log::warn("live: {}", flushed.message());
   if (live.json) fmt::print("{}\n", j.dump());
   return 0;

@@ -73,9 +73,4 @@ int run_plugins(const GlobalOptions& options, bool json) {
   return ok ? 0 : 1;
 }
 
-int run_not_yet(const std::string& command, const std::string& arrives_with) {
-  log::error("`hanav {}` is not available yet: it arrives with {}. Nothing was run.", command, arrives_with);
-  return 2;
-}
-
 }  // namespace hanav::framework::app

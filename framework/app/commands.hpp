@@ -64,7 +64,6 @@ struct EvalCommandOptions {
 };
 int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval);
 
-// Sub-commands whose machinery arrives with a later issue: an honest error, exit 2.
 struct PredictCommandOptions {
   std::vector<std::string> files;       // ETH/UCY pedestrian files
   std::vector<std::string> predictors;  // predictor plugin names; empty: constant_velocity
@@ -78,12 +77,12 @@ struct LiveCommandOptions {
   std::string pipeline;
   std::vector<std::string> sets;  // key.path=value overrides of the pipeline
   std::vector<double> goal;       // x y yaw; empty: the goal comes from a source (dds_goal)
+  std::vector<double> start;      // x y yaw of a simulated base (sim_base); a real one is where it is
   double duration = 0.0;          // s; 0: until SIGINT/SIGTERM
   bool stop_at_goal = false;      // end when the goal is reached
   bool json = false;
 };
 int run_live(const GlobalOptions& options, const LiveCommandOptions& live);
 
-int run_not_yet(const std::string& command, const std::string& arrives_with);
 
 }  // namespace hanav::framework::app

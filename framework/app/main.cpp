@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   live_cmd->add_option("pipeline", live.pipeline, "pipeline file (e.g. configs/pipelines/pepper.yaml)")->required();
   live_cmd->add_option("--set", live.sets, "override key.path=value (repeatable)");
   live_cmd->add_option("--goal", live.goal, "x y yaw (m, m, rad): a goal at start (else from a dds_goal source)")->expected(3);
+  live_cmd->add_option("--start", live.start, "x y yaw (m, m, rad): where a simulated base (sim_base) starts")->expected(3);
   live_cmd->add_option("--duration", live.duration, "stop after this long (s); default: until SIGINT/SIGTERM")->check(CLI::Range(0.0, 1e7));
   live_cmd->add_flag("--stop-at-goal", live.stop_at_goal, "stop when the goal is reached");
   live_cmd->add_flag("--json", live.json, "the run's statistics as one JSON document on standard output");

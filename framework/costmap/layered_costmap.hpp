@@ -2,6 +2,7 @@
 // (ecosystem.md §1.2: update_bounds on every layer in order, then update_costs over the union).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ class LayeredCostmap {
   Status update(const WorldSnapshot& world);
 
   [[nodiscard]] const Costmap& costmap() const { return master_; }
+  // Grows by one after each update that changed a cell or the geometry (a hash of both compared).
+  [[nodiscard]] std::uint64_t version() const { return version_; }
   [[nodiscard]] std::size_t layer_count() const { return layers_.size(); }
 
  private:
@@ -45,6 +48,8 @@ class LayeredCostmap {
   Costmap master_;
   bool first_update_ = true;
   bool initialised_ = false;
+  std::uint64_t version_ = 0;
+  std::uint64_t content_hash_ = 0;
 };
 
 }  // namespace hanav::framework

@@ -45,8 +45,17 @@ Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::
   if (auto it = band.inputs.find("modes"); it != band.inputs.end()) modes_id = it->second;
   if (modes_id.empty()) modes_id = pipeline.first_node(NodeKind::kModePolicy);
   r->modes_ = std::make_unique<ModeStep>(modes_id.empty() ? nullptr : pipeline.mode_policy(modes_id));
-  for (const std::string& id : spec.order)
-    if (LayeredCostmap* c = pipeline.costmap(id)) r->costmaps_.push_back(c);
+  for (const std::string& id : spec.order) {
+    if (LayeredCostmap* c = pipeline.costmap(id)) {
+      r->costmaps_.push_back(c);
+      r->costmap_ids_.push_back(id);
+    }
+  }
+  r->costmap_snapshots_.resize(r->costmaps_.size());
+  for (std::size_t i = 0; i < r->costmaps_.size(); ++i) {
+    r->costmap_snapshots_[i].name = r->costmap_ids_[i];
+    r->costmap_snapshots_[i].costmap = &r->costmaps_[i]->costmap();
+  }
   r->sinks_ = pipeline.sinks();
   r->sources_ = pipeline.sources();
   out = std::move(r);
@@ -124,7 +133,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
     result.status = std::move(status);
     if (!result.status) result.command = Twist2D{};
     result.cycle_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    publish(world, result);
+    result.sink_ms = publish(world, result);
     return result;
   };
   // A new navigation goal may come with any world (a source, the simulator's goal changes).
@@ -183,7 +192,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
   return finish(Status::ok());
 }
 
-void PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& result) {
+double PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& result) {
   CycleOutput out;
   out.time = world.time;
   out.robot = world.robot;
@@ -205,7 +214,11 @@ void PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& resu
   out.overruns = overruns_;
   out.sources = source_report_;
   out.driver = driver_status_;
+  for (std::size_t i = 0; i < costmaps_.size(); ++i) costmap_snapshots_[i].version = costmaps_[i]->version();
+  out.costmaps = costmap_snapshots_;
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void PipelineRunner::publish_stop(const WorldSnapshot& world, const std::string& reason) {
@@ -213,7 +226,7 @@ void PipelineRunner::publish_stop(const WorldSnapshot& world, const std::string&
   stop.status = Status(StatusCode::kFailedPrecondition, reason);
   trajectory_.clear();
   human_trajectories_.clear();
-  publish(world, stop);
+  (void)publish(world, stop);
 }
 
 Status PipelineRunner::flush_sinks() {

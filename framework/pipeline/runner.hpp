@@ -36,7 +36,8 @@ struct CycleResult {
   PlanningMode mode = PlanningMode::kSingleBand;
   bool goal_reached = false;
   int solver_iterations = 0;
-  double cycle_ms = 0.0;                 // wall time of the whole cycle
+  double cycle_ms = 0.0;                 // wall time of the cycle before the sinks
+  double sink_ms = 0.0;                  // wall time of the sinks' consume (publishing, logging)
 };
 
 class PipelineRunner {
@@ -76,11 +77,14 @@ class PipelineRunner {
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
   void predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
-  void publish(const WorldSnapshot& world, const CycleResult& result);  // the cycle output to every sink
+  // The cycle output to every sink; returns the sinks' wall time (ms).
+  double publish(const WorldSnapshot& world, const CycleResult& result);
 
   Pipeline& pipeline_;
   RunnerSettings settings_;
   std::vector<LayeredCostmap*> costmaps_;  // every costmap node, topological order
+  std::vector<std::string> costmap_ids_;   // their node ids
+  std::vector<CostmapSnapshot> costmap_snapshots_;  // for the sinks (names point into costmap_ids_)
   std::vector<bool> costmap_ready_;
   LayeredCostmap* global_costmap_ = nullptr;
   LayeredCostmap* local_costmap_ = nullptr;

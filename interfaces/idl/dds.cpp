@@ -1,5 +1,7 @@
 #include "hanav/dds/dds.hpp"
 
+#include <dlfcn.h>
+
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -48,7 +50,24 @@ Status config_text(std::string_view config, std::string& out) {
 }
 }  // namespace
 
+namespace {
+// Cyclone's threads (receive, lease, garbage collection: one set per domain, and the domains live
+// until the process ends) run code of libddsc. libddsc is loaded with the first DDS plugin; when
+// the host unloads the last one (`hanav live` shutting down, a registry going away), dlclose would
+// unmap libddsc under those threads and the process would crash on its way out. So the library is
+// pinned for the life of the process (RTLD_NODELETE on the already loaded libddsc).
+void pin_cyclone() {
+  static const bool pinned = [] {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&dds_create_participant), &info) == 0 || info.dli_fname == nullptr) return false;
+    return dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE) != nullptr;
+  }();
+  (void)pinned;
+}
+}  // namespace
+
 Status Participant::open(std::uint32_t domain_id, std::string_view config) {
+  pin_cyclone();
   if (domain_id > kMaxDomainId) {
     return Status::invalid("dds: domain id " + std::to_string(domain_id) + " is out of range 0.." +
                            std::to_string(kMaxDomainId));

@@ -133,7 +133,9 @@ TEST(DdsRun, AnotherProcessReadsTheCommandsAndModesOfARun) {
   }
   EXPECT_GE(statuses, static_cast<int>(cycles * 9 / 10));
   EXPECT_GE(local_plans, static_cast<int>(cycles * 9 / 10));
-  EXPECT_GE(global_plans, static_cast<int>(cycles * 9 / 10));
+  // The global path is published when it changed: every re-plan (2 s), not every cycle.
+  EXPECT_GE(global_plans, 2);
+  EXPECT_LT(global_plans, static_cast<int>(cycles / 2));
   EXPECT_NEAR(first_local_x, 2.0, 0.2) << "the first band starts at the robot (configs/scenarios/narrow_corridor.yaml)";
   EXPECT_NEAR(last_global_x, 18.0, 0.1) << "the global path ends at the goal";
   EXPECT_GT(human_lines, 0);

@@ -133,12 +133,17 @@ nodes:
   EXPECT_NE(r.out.find("nodes.costmap.layers.0 (plugin layer 'static_map')"), std::string::npos) << r.out;
 }
 
-TEST(Cli, CommandsOfLaterIssuesSayHonestlyTheyAreNotThereYet) {
-  for (const char* cmd : {"live p.yaml"}) {
-    const Result r = run(cmd);
-    EXPECT_EQ(r.exit_code, 2) << cmd;
-    EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
-  }
+// `hanav live` on the wall clock with the simulated base (cohan.yaml's sim_base, no DDS): it gets
+// to the goal and stops there; a missing file is an error.
+TEST(Cli, LiveDrivesASimulatedBaseOnTheWallClock) {
+  const Result r = run("live " + std::string(HANAV_SOURCE_DIR) +
+                       "/configs/pipelines/cohan.yaml --start 1.5 2.0 0 --goal 2.5 2.0 0 --stop-at-goal --duration 30 --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"end\":\"goal reached\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"overruns\":"), std::string::npos) << r.out;
+  const Result missing = run("live missing_pipeline.yaml");
+  EXPECT_EQ(missing.exit_code, 1) << missing.out;
+  EXPECT_NE(missing.out.find("missing_pipeline.yaml"), std::string::npos) << missing.out;
 }
 
 TEST(Cli, PlanFindsAPathOnTheAdreamMap) {

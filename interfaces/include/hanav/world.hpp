@@ -81,6 +81,13 @@ struct ModeDecision {
                                                   // or lingering near the goal is not arriving
 };
 
+// A costmap node's grid as the cycle left it (ABI 1.3).
+struct CostmapSnapshot {
+  std::string_view name;            // the costmap node's id (e.g. "global_costmap")
+  const Costmap* costmap = nullptr;
+  std::uint64_t version = 0;        // grows by one whenever its cells or geometry changed in an update
+};
+
 struct CycleOutput {
   double time = 0.0;
   RobotState robot;
@@ -102,6 +109,7 @@ struct CycleOutput {
   std::uint32_t overruns = 0;                     // cycles that missed their deadline so far (hanav live; 0 in simulation)
   std::string_view sources;                       // the sources' non-ok statuses this cycle, "id: message; ..." (empty: all ok)
   std::string_view driver;                        // the driver's last non-ok status (hanav live; empty: healthy)
+  std::span<const CostmapSnapshot> costmaps;      // every costmap node, in pipeline order
 };
 
 }  // namespace hanav

@@ -1,5 +1,6 @@
 #include "dds_publisher_sink.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -33,6 +34,12 @@ ParamSchema DdsPublisherSink::schema() {
   schema.add(ParamSpec::string("human_plans_topic", "rt/hanav/human_plans")
                  .doc("visualization_msgs/MarkerArray of the human bands the planner optimised; empty: off"));
   schema.add(ParamSpec::string("status_topic", "rt/hanav/status").doc("hanav_msgs/PlannerStatus; empty: off"));
+  schema.add(ParamSpec::string("costmap_topic_prefix", "rt/hanav/")
+                 .doc("nav_msgs/OccupancyGrid of each costmap node on <prefix><node id>; empty: off"));
+  schema.add(ParamSpec::real("costmap_period_s", 1.0)
+                 .unit("s")
+                 .range(0.0, 3600.0)
+                 .doc("a changed costmap is published at most this often (cycle time; Nav2's publish_frequency 1 Hz)"));
   schema.add(ParamSpec::boolean("reliable", true).doc("RELIABLE (ROS 2 default) or BEST_EFFORT"));
   schema.add(ParamSpec::integer("depth", 10).range(1, 1000).doc("KEEP_LAST history depth (ROS 2 default 10)"));
   schema.add(ParamSpec::real("colour_span_s", 5.0)
@@ -57,6 +64,11 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
     return Status::invalid(instance_ + ": colour_span_s and line_width must be finite and > 0");
   }
   frame_id_ = params.string("frame_id");
+  costmap_prefix_ = params.string("costmap_topic_prefix");
+  costmap_period_s_ = params.real("costmap_period_s");
+  if (!(costmap_period_s_ >= 0.0) || !std::isfinite(costmap_period_s_)) {
+    return Status::invalid(instance_ + ": costmap_period_s must be finite and >= 0");
+  }
   if (Status s = dds::open_participant(params, instance_, participant_); !s) return s;
   const dds::QosProfile qos{params.boolean("reliable"), static_cast<std::int32_t>(depth), false};
   const auto open = [&](auto& writer, const char* key) -> Status {
@@ -65,8 +77,15 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
     Status s = writer.open(participant_, topic, qos);
     return s ? s : Status(s.code(), instance_ + ": " + key + " '" + topic + "': " + s.message());
   };
+  const dds::QosProfile latched{params.boolean("reliable"), 1, true};
+  const auto open_latched = [&](auto& writer, const char* key) -> Status {
+    const std::string topic = params.string(key);
+    if (topic.empty()) return Status::ok();
+    Status s = writer.open(participant_, topic, latched);
+    return s ? s : Status(s.code(), instance_ + ": " + key + " '" + topic + "': " + s.message());
+  };
   for (Status s : {open(cmd_vel_, "cmd_vel_topic"), open(local_plan_, "local_plan_topic"),
-                   open(global_plan_, "global_plan_topic"), open(human_plans_, "human_plans_topic"),
+                   open_latched(global_plan_, "global_plan_topic"), open(human_plans_, "human_plans_topic"),
                    open(status_, "status_topic")}) {
     if (!s) return s;
   }
@@ -175,10 +194,26 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
     fill_path(cycle.robot_trajectory, cycle.time, local_poses_, msg);
     count(local_plan_.write(msg), first_failure);
   }
-  if (global_plan_.is_open()) {
+  // The global path when it changed (as Nav2's planner publishes /plan): it is re-planned every
+  // few seconds, and a 300-pose path is most of what publishing costs (docs/results/live.md).
+  // Transient local, so a viewer that starts later gets the current one.
+  const bool has_global = cycle.global_path != nullptr && !cycle.global_path->empty();
+  const bool global_changed = !global_sent_ || has_global != !last_global_.empty() ||
+                              (has_global && !std::equal(cycle.global_path->begin(), cycle.global_path->end(),
+                                                         last_global_.begin(), last_global_.end(),
+                                                         [](const Pose2D& a, const Pose2D& b) {
+                                                           return a.x == b.x && a.y == b.y && a.theta == b.theta;
+                                                         }));
+  if (global_plan_.is_open() && global_changed) {
     nav_msgs_msg_dds__Path_ msg{};
     fill_path(cycle.global_path, cycle.time, global_poses_, msg);
     count(global_plan_.write(msg), first_failure);
+    if (has_global) {
+      last_global_.assign(cycle.global_path->begin(), cycle.global_path->end());
+    } else {
+      last_global_.clear();
+    }
+    global_sent_ = true;
   }
   if (human_plans_.is_open()) {
     fill_human_plans(cycle);
@@ -208,8 +243,59 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
     msg.overruns_ = cycle.overruns;
     count(status_.write(msg), first_failure);
   }
+  if (!costmap_prefix_.empty()) publish_costmaps(cycle, first_failure);
   ++cycles_;
   return first_failure;
+}
+
+namespace {
+// Nav2's costmap_2d_publisher cost translation (ecosystem.md §1.2; nav2_costmap_2d
+// costmap_2d_publisher.cpp): 0 free, 1..252 linearly to 1..98, 253 inscribed 99, 254 lethal 100,
+// 255 unknown -1.
+std::int8_t occupancy_of(std::uint8_t cost) {
+  if (cost == 0) return 0;
+  if (cost == 253) return 99;
+  if (cost == 254) return 100;
+  if (cost == 255) return -1;
+  return static_cast<std::int8_t>(1 + (97 * (cost - 1)) / 251);
+}
+}  // namespace
+
+void DdsPublisherSink::publish_costmaps(const CycleOutput& cycle, Status& first_failure) {
+  for (const CostmapSnapshot& snapshot : cycle.costmaps) {
+    if (snapshot.costmap == nullptr) continue;
+    CostmapTopic* topic = nullptr;
+    for (auto& t : costmap_topics_)
+      if (t->name == snapshot.name) topic = t.get();
+    if (topic == nullptr) {  // first sight of this costmap: its writer (warm path, once)
+      costmap_topics_.push_back(std::make_unique<CostmapTopic>());
+      topic = costmap_topics_.back().get();
+      topic->name = std::string(snapshot.name);
+      if (Status s = topic->writer.open(participant_, costmap_prefix_ + topic->name, dds::QosProfile::latched()); !s) {
+        topic->open_failed = true;
+        count(Status(s.code(), "costmap topic '" + costmap_prefix_ + topic->name + "': " + s.message()), first_failure);
+      }
+    }
+    if (topic->open_failed || snapshot.version == topic->version) continue;
+    if (topic->version != 0 && cycle.time - topic->published_at < costmap_period_s_) continue;
+    const Costmap& map = *snapshot.costmap;
+    const std::vector<std::uint8_t>& cells = map.cells();
+    grid_.resize(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) grid_[i] = occupancy_of(cells[i]);
+    nav_msgs_msg_dds__OccupancyGrid_ msg{};
+    msg.header_.stamp_ = dds::to_time(cycle.time);
+    msg.header_.frame_id_ = text(frame_id_);
+    msg.info_.map_load_time_ = msg.header_.stamp_;
+    msg.info_.resolution_ = static_cast<float>(map.resolution());
+    msg.info_.width_ = map.size_x();
+    msg.info_.height_ = map.size_y();
+    msg.info_.origin_ = dds::to_pose({map.geometry().origin_x, map.geometry().origin_y, 0.0});
+    msg.data_._buffer = grid_.data();
+    msg.data_._length = msg.data_._maximum = static_cast<std::uint32_t>(grid_.size());
+    count(topic->writer.write(msg), first_failure);
+    topic->version = snapshot.version;
+    topic->published_at = cycle.time;
+  }
 }
 
 }  // namespace hanav::plugins

@@ -7,19 +7,25 @@
 //   rt/hanav/cmd_vel      geometry_msgs/Twist         the command sent to the driver (body frame); not
 //                         rt/cmd_vel by default: that topic drives a base, it is the driver's
 //   rt/hanav/local_plan   nav_msgs/Path               the robot's band; pose i stamped time + t_i
-//   rt/hanav/global_plan  nav_msgs/Path               the global path (empty when there is none)
+//   rt/hanav/global_plan  nav_msgs/Path               the global path (no poses when there is none),
+//                         when it changed; transient local, depth 1 (a late viewer gets it)
 //   rt/hanav/human_plans  visualization_msgs/MarkerArray  a DELETEALL, then one LINE_STRIP per human
 //                         band the planner optimised this cycle (ns "human_plans", id = human id; two
 //                         points or more), each vertex coloured by its time (viridis over
 //                         `colour_span_s`), as the paper's figures
 //   rt/hanav/status       hanav_msgs/PlannerStatus    mode, banded human ids, the cycle status and its
 //                         message (or the mode policy's reason), the cycle's time before the sinks
-// QoS: ROS 2's default profile (reliable, keep last `depth`, volatile). Domain `domain` (ROS 2's
-// default 0), configuration `config` (empty: hanav's loopback-only one, configs/dds/loopback.xml).
+// Domain `domain` (ROS 2's default 0), configuration `config` (empty: hanav's loopback-only one,
+// configs/dds/loopback.xml).
 //
-// Not yet (issue #11): the costmaps (CycleOutput does not carry them yet), the solver's iteration
-// count (PlannerStatus.solver_iterations is -1: not known) and the overrun count (0 outside
-// `hanav live`, which does not exist yet).
+//   rt/hanav/<costmap node id>  nav_msgs/OccupancyGrid  every costmap node of the pipeline (e.g.
+//                         rt/hanav/global_costmap), when it changed (CostmapSnapshot::version) and at
+//                         most once per `costmap_period_s` of cycle time; transient local, depth 1,
+//                         as Nav2, so a viewer that starts later gets the last one. Costs as Nav2
+//                         publishes them: 0 -> 0, 1..252 -> 1..98, 253 -> 99, 254 -> 100, 255 -> -1.
+// The status also carries the solver iterations, the overrun count (`hanav live`; 0 in simulation)
+// and, after " | sources: " / " | driver: ", what the sources and the base reported.
+// QoS: ROS 2's default profile (reliable, keep last `depth`, volatile) except the costmaps.
 //
 // `configure` may wait `wait_for_readers_s` for readers. `consume` writes the samples (a writer
 // never waits: a full history of unacknowledged samples refuses the sample) and never throws; its
@@ -28,6 +34,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +61,15 @@ class DdsPublisherSink final : public Sink {
                  nav_msgs_msg_dds__Path_& msg);
   void fill_human_plans(const CycleOutput& cycle);
   void count(const Status& s, Status& first_failure);
+  void publish_costmaps(const CycleOutput& cycle, Status& first_failure);
+
+  struct CostmapTopic {
+    std::string name;  // the costmap node id
+    dds::Writer<nav_msgs_msg_dds__OccupancyGrid_> writer;
+    std::uint64_t version = 0;  // last published
+    double published_at = 0.0;
+    bool open_failed = false;
+  };
 
   dds::Participant participant_;
   dds::Writer<geometry_msgs_msg_dds__Twist_> cmd_vel_;
@@ -76,6 +92,12 @@ class DdsPublisherSink final : public Sink {
   std::vector<std::vector<std_msgs_msg_dds__ColorRGBA_>> marker_colours_;
   std::vector<std::int32_t> banded_;
   std::string mode_text_, status_text_, message_text_;
+  std::string costmap_prefix_;
+  double costmap_period_s_ = 1.0;
+  std::vector<std::unique_ptr<CostmapTopic>> costmap_topics_;
+  std::vector<std::int8_t> grid_;
+  std::vector<Pose2D> last_global_;  // the global path last published
+  bool global_sent_ = false;
 
   std::int64_t cycles_ = 0;
   std::int64_t failed_writes_ = 0;

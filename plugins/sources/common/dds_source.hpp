@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <thread>
@@ -31,6 +32,66 @@ template <class T, class F>
 void take_all(dds::Reader<T>& reader, F&& f) {
   reader.take_all(f);
 }
+
+// Adds max_future_s and max_age_s: the checks of a sample's header stamp against this machine's
+// wall clock (ROS stamps are the sender's wall time).
+inline void add_stamp_params(ParamSchema& schema) {
+  schema.add(ParamSpec::real("max_future_s", 0.5)
+                 .unit("s")
+                 .range(0.0, 3600.0)
+                 .doc("a header stamp further ahead of this machine's clock is refused (clock skew allowed)"));
+  schema.add(ParamSpec::real("max_age_s", 10.0)
+                 .unit("s")
+                 .range(0.0, 1e9)
+                 .doc("a header stamp older than this is refused (0: no limit); a zero stamp is unstamped and accepted"));
+}
+
+// The stamp checks of add_stamp_params. A zero stamp means "unstamped" (as tf2's time 0) and passes.
+class StampCheck {
+ public:
+  Status configure(const Params& params, const std::string& instance) {
+    max_future_s_ = params.real("max_future_s");
+    max_age_s_ = params.real("max_age_s");
+    if (!(max_future_s_ >= 0.0) || !std::isfinite(max_future_s_) || !(max_age_s_ >= 0.0) || !std::isfinite(max_age_s_)) {
+      return Status::invalid(instance + ": max_future_s and max_age_s must be finite and >= 0");
+    }
+    return Status::ok();
+  }
+  // Why `stamp` is refused, or nullptr when it is fine.
+  [[nodiscard]] const char* problem(const builtin_interfaces_msg_dds__Time_& stamp) const {
+    if (stamp.sec_ == 0 && stamp.nanosec_ == 0) return nullptr;
+    const double t = static_cast<double>(stamp.sec_) + 1e-9 * static_cast<double>(stamp.nanosec_);
+    const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    if (t > now + max_future_s_) return "a time stamp from the future (beyond max_future_s)";
+    if (max_age_s_ > 0.0 && t < now - max_age_s_) return "a time stamp from the far past (older than max_age_s)";
+    return nullptr;
+  }
+
+ private:
+  double max_future_s_ = 0.5;
+  double max_age_s_ = 10.0;
+};
+
+// One writer at a time: the first writer heard is followed; samples of any other writer are
+// refused while it keeps talking, and followed once it has been silent for `stale_s` (a tracker
+// that restarts comes back as a new writer). Two trackers on one topic would otherwise interleave
+// their people every cycle.
+class WriterLock {
+ public:
+  // True when a sample of `writer` (its publication handle) at host time `now` is to be used.
+  bool accept(dds_instance_handle_t writer, double now, double stale_s) {
+    if (writer_ == 0 || writer == writer_ || !(now - last_ <= stale_s)) {
+      writer_ = writer;
+      last_ = now;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  dds_instance_handle_t writer_ = 0;
+  double last_ = 0.0;
+};
 
 // Opens `participant` and `reader` as the parameters say; errors name the instance.
 template <class T>

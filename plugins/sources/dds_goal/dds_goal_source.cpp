@@ -11,12 +11,14 @@ ParamSchema DdsGoalSource::schema() {
   ParamSchema schema;
   sources::add_connection_params(schema, "rt/goal_pose", true);
   schema.add(ParamSpec::string("frame_id", "map").doc("goals in another frame are refused"));
+  sources::add_stamp_params(schema);
   return schema;
 }
 
 Status DdsGoalSource::configure(const Params& params, PluginHost& host) {
   instance_ = std::string(host.instance_name());
   frame_id_ = params.string("frame_id");
+  if (Status s = stamps_.configure(params, instance_); !s) return s;
   return sources::open_connection(params, instance_, participant_, reader_);
 }
 
@@ -33,6 +35,8 @@ Status DdsGoalSource::poll(double /*now*/, WorldSnapshot& world) {
       why = "a goal position that is not finite";
     } else if (!std::isfinite(yaw)) {
       why = "an orientation that is not a finite non-zero quaternion";
+    } else if (const char* stamp = stamps_.problem(msg.header_.stamp_); stamp != nullptr) {
+      why = stamp;
     } else {
       goal_ = Pose2D{p.x_, p.y_, yaw};
       ++accepted_;

@@ -19,6 +19,7 @@ ParamSchema DdsHumansSource::schema() {
   schema.add(ParamSpec::real("max_speed", 5.0).unit("m/s").range(0.0, 100.0).doc("faster humans are refused"));
   schema.add(ParamSpec::real("max_radius", 2.0).unit("m").range(0.01, 100.0).doc("larger radii are refused"));
   schema.add(ParamSpec::integer("max_humans", 256).range(1, 10000).doc("a message with more humans is refused whole"));
+  sources::add_stamp_params(schema);
   return schema;
 }
 
@@ -35,6 +36,7 @@ Status DdsHumansSource::configure(const Params& params, PluginHost& host) {
   max_humans_ = params.integer("max_humans");
   if (max_humans_ < 1 || max_humans_ > 10000) return Status::invalid(instance_ + ": max_humans must be in 1..10000");
   latest_.reserve(static_cast<std::size_t>(max_humans_));
+  if (Status s = stamps_.configure(params, instance_); !s) return s;
   return sources::open_connection(params, instance_, participant_, reader_);
 }
 
@@ -77,12 +79,20 @@ Status DdsHumansSource::poll(double now, WorldSnapshot& world) {
   if (!reader_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": poll before configure"};
   std::int64_t refused = 0;
   const char* why = "";
-  sources::take_all(reader_, [&](const hanav_msgs_msg_dds__TrackedHumans_& msg) {
+  reader_.take_all([&](const hanav_msgs_msg_dds__TrackedHumans_& msg, const dds_sample_info_t& info) {
+    const char* problem = nullptr;
     if (msg.header_.frame_id_ == nullptr || frame_id_ != msg.header_.frame_id_ ||
         msg.humans_._length > static_cast<std::uint32_t>(max_humans_)) {
+      problem = "a message in another frame or with more than max_humans humans";
+    } else if (const char* stamp = stamps_.problem(msg.header_.stamp_); stamp != nullptr) {
+      problem = stamp;
+    } else if (!writers_.accept(info.publication_handle, now, stale_after_s_)) {
+      problem = "a second publisher on the topic (the first one is followed while it talks)";
+    }
+    if (problem != nullptr) {
       ++rejected_messages_;
       ++refused;
-      why = "a message in another frame or with more than max_humans humans";
+      why = problem;
       return;
     }
     ++messages_;
@@ -94,9 +104,18 @@ Status DdsHumansSource::poll(double now, WorldSnapshot& world) {
   });
   world.humans.clear();
   // Short fixed messages (no allocation each cycle while no tracker is there).
-  if (!received_) return {StatusCode::kDeadlineExceeded, "no humans yet"};
+  const auto refusals = [&] {  // built only when something was refused (rare)
+    return "; left out " + std::to_string(refused) + " sample(s), the last for " + why;
+  };
+  if (!received_) {
+    if (refused > 0) return {StatusCode::kDeadlineExceeded, "no humans yet" + refusals()};
+    return {StatusCode::kDeadlineExceeded, "no humans yet"};
+  }
   const double age = now - received_at_;
-  if (!(age >= 0.0 && age <= stale_after_s_)) return {StatusCode::kDeadlineExceeded, "stale humans"};
+  if (!(age >= 0.0 && age <= stale_after_s_)) {
+    if (refused > 0) return {StatusCode::kDeadlineExceeded, "stale humans" + refusals()};
+    return {StatusCode::kDeadlineExceeded, "stale humans"};
+  }
   for (HumanTrack h : latest_) {
     h.stamp = received_at_;
     world.humans.push_back(h);

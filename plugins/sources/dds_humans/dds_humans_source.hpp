@@ -11,13 +11,20 @@
 // they arrived at. When no message has arrived for `stale_after_s` (or none yet), the world has no
 // humans and `poll` returns kDeadlineExceeded ("stale humans", "no humans yet"): the planner treats
 // them as absent rather than as where they were. The age is `now` minus the `now` of the poll that
-// received the message: host time, simulated in `hanav run`. Refused samples give kInvalidArgument for that poll (the accepted ones are used).
+// received the message: host time, simulated in `hanav run`. Refused samples give kInvalidArgument for that poll (the accepted ones are used;
+// without current humans the kDeadlineExceeded message names the refusals too).
+// A message whose header stamp is ahead of this machine's wall clock by more than max_future_s, or
+// older than max_age_s, is refused whole (a zero stamp is "unstamped" and accepted). With two
+// publishers on the topic the first one heard is followed and the other's messages are refused
+// until the first has been silent for stale_after_s (then a restarted tracker, a new writer, is
+// followed; its reused ids are taken as they are).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "common/dds_source.hpp"
 #include "hanav/dds/dds.hpp"
 #include "hanav/params.hpp"
 #include "hanav/source.hpp"
@@ -41,6 +48,8 @@ class DdsHumansSource final : public Source {
 
   dds::Participant participant_;
   dds::Reader<hanav_msgs_msg_dds__TrackedHumans_> reader_;
+  sources::StampCheck stamps_;
+  sources::WriterLock writers_;
   std::string frame_id_;
   std::string instance_;
   double stale_after_s_ = 0.5;

@@ -24,6 +24,7 @@ ParamSchema DdsOdometrySource::schema() {
                  .unit("rad/s")
                  .range(0.0, 100.0)
                  .doc("samples turning faster are refused"));
+  sources::add_stamp_params(schema);
   return schema;
 }
 
@@ -45,6 +46,7 @@ Status DdsOdometrySource::configure(const Params& params, PluginHost& host) {
   if (!(max_speed_ >= 0.0 && max_speed_ <= 100.0) || !(max_turn_rate_ >= 0.0 && max_turn_rate_ <= 100.0)) {
     return Status::invalid(instance_ + ": max_speed and max_turn_rate must be in [0, 100]");
   }
+  if (Status s = stamps_.configure(params, instance_); !s) return s;
   return sources::open_connection(params, instance_, participant_, reader_);
 }
 
@@ -73,9 +75,14 @@ Status DdsOdometrySource::poll(double now, WorldSnapshot& world) {
   if (!reader_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": poll before configure"};
   std::int64_t refused = 0;
   const char* why = "";
-  sources::take_all(reader_, [&](const nav_msgs_msg_dds__Odometry_& msg) {
+  reader_.take_all([&](const nav_msgs_msg_dds__Odometry_& msg, const dds_sample_info_t& info) {
     RobotState state;
-    if (const char* reason = check(msg, state); reason != nullptr) {
+    const char* reason = check(msg, state);
+    if (reason == nullptr) reason = stamps_.problem(msg.header_.stamp_);
+    if (reason == nullptr && !writers_.accept(info.publication_handle, now, stale_after_s_)) {
+      reason = "a second publisher on the topic (the first one is followed while it talks)";
+    }
+    if (reason != nullptr) {
       why = reason;
       ++refused;
       return;

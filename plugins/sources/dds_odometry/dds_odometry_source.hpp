@@ -16,11 +16,14 @@
 // odometry (last 0.8 s ago)", "no odometry yet"): the planner must not take an old pose for the
 // current one. The age is `now` minus the `now` of the poll that received the sample: host time,
 // simulated in `hanav run`; a clock going back is stale too.
+// Stamps further ahead of this machine's clock than max_future_s or older than max_age_s are
+// refused (zero: unstamped, accepted); with two publishers the first heard is followed while it talks.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "common/dds_source.hpp"
 #include "hanav/dds/dds.hpp"
 #include "hanav/params.hpp"
 #include "hanav/source.hpp"
@@ -43,6 +46,8 @@ class DdsOdometrySource final : public Source {
 
   dds::Participant participant_;
   dds::Reader<nav_msgs_msg_dds__Odometry_> reader_;
+  sources::StampCheck stamps_;
+  sources::WriterLock writers_;
   std::string frame_id_;
   std::string instance_;
   Pose2D origin_;

@@ -1,12 +1,15 @@
 // `dds_publisher`: one consumed cycle arrives on every topic, field for field, at a reader in another
 // participant (ROS 2 type names and default QoS; the command on rt/hanav/cmd_vel, not the base's
 // rt/cmd_vel); empty topic names turn topics off; bad parameters and consume-before-configure are
-// refused. Loopback only, domains 105-107 (tests/README.md).
+// refused; costmaps are published when they change, at most once per costmap_period_s, with Nav2's
+// cost translation, and a late reader gets the last one (transient local). Loopback only, domains
+// 105-107 and 122 (tests/README.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dds_publisher_sink.hpp"
@@ -165,6 +168,60 @@ TEST(DdsPublisher, AFailedCycleSaysWhyAndEmptyTopicsAreOff) {
     EXPECT_STREQ(s.message_, "no path from start to goal");
   }));
   ASSERT_TRUE(take_within_5s(global, [&](const nav_msgs_msg_dds__Path_& p) { EXPECT_EQ(p.poses_._length, 0u); }));
+}
+
+TEST(DdsPublisher, CostmapsArePublishedOnChangeAndKeptForLateReaders) {
+  hanav::testing::FakeHost host;
+  DdsPublisherSink sink;
+  ASSERT_TRUE(sink.configure(params({{"domain", std::int64_t{122}}, {"costmap_period_s", 1.0}}), host));
+  hanav::GridGeometry g;
+  g.size_x = 4;
+  g.size_y = 2;
+  g.resolution = 0.5;
+  g.origin_x = -1.0;
+  g.origin_y = 2.0;
+  hanav::Costmap map(g);
+  const std::uint8_t costs[8] = {0, 1, 128, 252, 253, 254, 255, 0};
+  for (unsigned i = 0; i < 8; ++i) map.set(i % 4, i / 4, costs[i]);
+  std::vector<hanav::CostmapSnapshot> snapshots{{"local_costmap", &map, 1}};
+  Cycle c;
+  c.out.costmaps = snapshots;
+  c.out.time = 10.0;
+  ASSERT_TRUE(sink.consume(c.out));  // before any reader: kept by the writer (transient local)
+
+  hd::Participant viewer;
+  ASSERT_TRUE(viewer.open(122));
+  hd::Reader<nav_msgs_msg_dds__OccupancyGrid_> grid;
+  ASSERT_TRUE(grid.open(viewer, "rt/hanav/local_costmap", hd::QosProfile::latched()));
+  ASSERT_TRUE(take_within_5s(grid, [&](const nav_msgs_msg_dds__OccupancyGrid_& m) {
+    EXPECT_EQ(m.info_.width_, 4u);
+    EXPECT_EQ(m.info_.height_, 2u);
+    EXPECT_FLOAT_EQ(m.info_.resolution_, 0.5f);
+    EXPECT_EQ(m.info_.origin_.position_.x_, -1.0);
+    EXPECT_EQ(m.info_.origin_.position_.y_, 2.0);
+    EXPECT_STREQ(m.header_.frame_id_, "map");
+    ASSERT_EQ(m.data_._length, 8u);
+    const std::int8_t expected[8] = {0, 1, 50, 98, 99, 100, -1, 0};  // Nav2: 1 + 97 (c - 1) / 251
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(m.data_._buffer[i], expected[i]) << "cell " << i;
+  })) << "a late reader gets the last costmap";
+
+  // Same version: nothing new. A new version within the period: held back; after it: published.
+  int received = 0;
+  const auto drain = [&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    grid.take_all([&](const nav_msgs_msg_dds__OccupancyGrid_&) { ++received; });
+  };
+  c.out.time = 10.5;
+  ASSERT_TRUE(sink.consume(c.out));
+  snapshots[0].version = 2;
+  c.out.time = 10.7;
+  ASSERT_TRUE(sink.consume(c.out));
+  drain();
+  EXPECT_EQ(received, 0);
+  c.out.time = 11.0;
+  map.set(0, 0, 254);
+  ASSERT_TRUE(sink.consume(c.out));
+  ASSERT_TRUE(take_within_5s(grid, [&](const nav_msgs_msg_dds__OccupancyGrid_& m) { EXPECT_EQ(m.data_._buffer[0], 100); }));
 }
 
 TEST(DdsPublisher, BadParametersAndConsumeBeforeConfigureAreRefused) {

@@ -6,12 +6,14 @@
 // Loopback only, domains 113-114 (tests/README.md).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "dds_humans_source.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -35,9 +37,10 @@ struct Tracker {
   hd::Participant participant;
   hd::Writer<hanav_msgs_msg_dds__TrackedHumans_> writer;
   char frame[8] = "map";
-  hanav::Status send(std::vector<hanav_msgs_msg_dds__TrackedHuman_> people, char* frame_id = nullptr) {
+  hanav::Status send(std::vector<hanav_msgs_msg_dds__TrackedHuman_> people, char* frame_id = nullptr, double stamp = 0.0) {
     hanav_msgs_msg_dds__TrackedHumans_ msg{};
     msg.header_.frame_id_ = frame_id != nullptr ? frame_id : frame;
+    msg.header_.stamp_ = hd::to_time(stamp);
     msg.humans_._buffer = people.data();
     msg.humans_._length = msg.humans_._maximum = static_cast<std::uint32_t>(people.size());
     return writer.write(msg);
@@ -101,6 +104,63 @@ TEST(DdsHumans, TrackedHumansBecomeTheWorldsAndBadOnesAreLeftOut) {
   ASSERT_TRUE(tracker.send({person(1, 7.0, 0.0, 0.0)}));
   ASSERT_TRUE(hanav::testing::within_5s([&] { return source.poll(2.1, world) && world.humans.size() == 1; }));
   EXPECT_EQ(world.humans[0].pose.x, 7.0);
+}
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+TEST(DdsHumans, StampsFromTheFutureOrFarPastAndASecondPublisherAreRefused) {
+  hanav::testing::FakeHost host;
+  DdsHumansSource source;
+  ASSERT_TRUE(source.configure(
+      hanav::testing::params_from_schema(DdsHumansSource::schema(), {{"domain", std::int64_t{114}}, {"stale_after_s", 0.5}}),
+      host));
+  Tracker first, second;
+  ASSERT_TRUE(first.participant.open(114));
+  ASSERT_TRUE(first.writer.open(first.participant, "rt/tracked_humans"));
+  ASSERT_TRUE(second.participant.open(114));
+  ASSERT_TRUE(second.writer.open(second.participant, "rt/tracked_humans"));
+  ASSERT_TRUE(hanav::testing::within_5s([&] { return first.writer.matched_readers() > 0 && second.writer.matched_readers() > 0; }));
+  hanav::WorldSnapshot world;
+  hanav::Status status;
+  const auto poll_until_rejected = [&](std::int64_t n, double now) {
+    return hanav::testing::within_5s([&] {
+      status = source.poll(now, world);
+      return source.rejected_messages() >= n;
+    });
+  };
+  // A minute ahead of this clock, an hour behind it: refused whole, nothing used.
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now() + 60.0));
+  ASSERT_TRUE(poll_until_rejected(1, 1.0));
+  EXPECT_NE(status.message().find("future"), std::string::npos) << status.message();
+  EXPECT_TRUE(world.humans.empty());
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now() - 3600.0));
+  ASSERT_TRUE(poll_until_rejected(2, 1.0));
+  EXPECT_NE(status.message().find("far past"), std::string::npos) << status.message();
+  EXPECT_TRUE(world.humans.empty());
+  // Stamped now: used. Then a second tracker on the topic: its people are refused while the first talks.
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(hanav::testing::within_5s([&] {
+    status = source.poll(1.0, world);
+    return source.messages() == 1;
+  }));
+  EXPECT_TRUE(status) << status.message();
+  ASSERT_EQ(world.humans.size(), 1u);
+  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(poll_until_rejected(3, 1.2));
+  EXPECT_NE(status.message().find("second publisher"), std::string::npos) << status.message();
+  ASSERT_EQ(world.humans.size(), 1u);
+  EXPECT_EQ(world.humans[0].id, 1);
+  // The first falls silent for longer than stale_after_s: the second one is followed.
+  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(hanav::testing::within_5s([&] {
+    status = source.poll(2.0, world);
+    return source.messages() == 2;
+  }));
+  EXPECT_TRUE(status) << status.message();
+  ASSERT_EQ(world.humans.size(), 1u);
+  EXPECT_EQ(world.humans[0].id, 2);
 }
 
 TEST(DdsHumans, BadParameters) {

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "hanav/dds/messages.hpp"
@@ -132,8 +133,9 @@ class Writer {
   Entity writer_;
 };
 
-// Takes samples of T. `take(f)` calls f(const T&) for every valid sample waiting (at most
-// `max_samples` per call) and returns how many, or a negative Cyclone return code.
+// Takes samples of T. `take(f)` calls f(const T&) - or f(const T&, const dds_sample_info_t&) - for
+// every valid sample waiting (at most `max_samples` per call) and returns how many, or a negative
+// Cyclone return code.
 template <class T>
 class Reader {
  public:
@@ -153,7 +155,11 @@ class Reader {
     int valid = 0;
     for (dds_return_t i = 0; i < taken; ++i) {
       if (!infos[i].valid_data) continue;
-      f(*static_cast<const T*>(samples[i]));
+      if constexpr (std::is_invocable_v<F&, const T&, const dds_sample_info_t&>) {
+        f(*static_cast<const T*>(samples[i]), infos[i]);  // with the sample's info (publication_handle: its writer)
+      } else {
+        f(*static_cast<const T*>(samples[i]));
+      }
       ++valid;
     }
     dds_return_loan(reader_.handle(), samples, taken);
