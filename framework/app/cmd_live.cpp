@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -33,7 +34,8 @@ double seconds_between(Clock::time_point a, Clock::time_point b) { return std::c
 
 struct LiveStats {
   long cycles = 0;
-  std::uint32_t overruns = 0;
+  long periods = 0;           // cycles run plus periods skipped after an overrun
+  std::uint32_t overruns = 0; // missed deadlines: late cycles and the periods they skipped
   long driver_faults = 0;   // cycles whose send or read_state failed
   long source_faults = 0;   // cycles with a source's non-ok status
   long failed_cycles = 0;   // cycles whose status was not ok (zero command)
@@ -59,6 +61,10 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   for (const auto& s : live.sets) {
     Override o;
     if (parse_override(s, o, diagnostics)) overrides.push_back(o);
+  }
+  if (!diagnostics.empty()) {  // a malformed --set is an error, never ignored
+    fmt::print(stderr, "{}", diagnostics.format());
+    return 1;
   }
   auto spec = load_pipeline(live.pipeline, overrides, registry, diagnostics);
   if (!spec) {
@@ -101,11 +107,12 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   }
 
   g_signal = 0;
-  struct sigaction action{};
+  struct sigaction action{}, old_int{}, old_term{};
   action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C during a hung shutdown kills the process
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, &old_int);
+  sigaction(SIGTERM, &action, &old_term);
 
   const double period = 1.0 / spec->rate_hz;
   const auto period_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
@@ -133,6 +140,8 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
       break;
     }
     world.time = t;
+    // Without a driver the robot must come from a source this cycle (dds_odometry stamps it).
+    if (driver == nullptr) world.robot.stamp = std::numeric_limits<double>::quiet_NaN();
     if (simulated_base) {
       driver->step(seconds_between(last_step, start));
       last_step = start;
@@ -148,16 +157,16 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
       if (!read) driver_status = "no odometry from the base (none yet or stale)";
       world.robot = robot;
     }
-    runner->set_health(stats.overruns, driver_status);
-    const CycleResult result = runner->cycle(world);
-    // Without the base's state the plan is of an old pose: hold still.
-    const Twist2D command = have_state ? result.command : Twist2D{};
+    runner->set_health(stats.overruns, driver_status, !have_state);
+    const CycleResult result = runner->cycle(world);  // zero command while holding (no state)
+    const Twist2D command = result.command;
     if (driver != nullptr) {
       const Status sent = guarded("driver", [&] { return driver->send(command, t); });
       driver_status = sent ? (have_state ? std::string() : driver_status) : sent.message();
       if (!sent || !have_state) ++stats.driver_faults;
     }
     ++stats.cycles;
+    ++stats.periods;
     if (!result.status) ++stats.failed_cycles;
     if (!runner->source_report().empty()) ++stats.source_faults;
     const Clock::time_point done = Clock::now();
@@ -176,8 +185,12 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
     // The deadline is the start of the next period; a late cycle skips the periods it overran.
     const Clock::time_point deadline = t0 + period_d * (k + 1);
     if (done > deadline) {
-      ++stats.overruns;
-      k = static_cast<long>(seconds_between(t0, done) / period) + 1;
+      // Every period whose start passed while this cycle ran is a missed deadline.
+      const long next = static_cast<long>(seconds_between(t0, done) / period) + 1;
+      stats.overruns += static_cast<std::uint32_t>(next - (k + 1));
+      stats.overruns += 1;
+      stats.periods += next - (k + 1);
+      k = next;
     } else {
       ++k;
     }
@@ -191,15 +204,17 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   world.time = seconds_between(t0, Clock::now());
   runner->publish_stop(world, fmt::format("hanav live stopped ({}): zero command", end));
   const Status flushed = runner->flush_sinks();
-  signal(SIGINT, SIG_DFL);
-  signal(SIGTERM, SIG_DFL);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
 
-  const double on_time = stats.cycles > 0 ? 100.0 * (1.0 - static_cast<double>(stats.overruns) / static_cast<double>(stats.cycles)) : 0.0;
+  const double on_time =
+      stats.periods > 0 ? 100.0 * (1.0 - std::min(1.0, static_cast<double>(stats.overruns) / static_cast<double>(stats.periods))) : 0.0;
   nlohmann::json j = {{"pipeline", live.pipeline},
                       {"end", end},
                       {"rate_hz", spec->rate_hz},
                       {"duration_s", world.time},
                       {"cycles", stats.cycles},
+                      {"periods", stats.periods},
                       {"overruns", stats.overruns},
                       {"on_time_percent", on_time},
                       {"failed_cycles", stats.failed_cycles},

@@ -30,6 +30,10 @@ int run_plan(const GlobalOptions& options, const PlanOptions& plan) {
     Override o;
     if (parse_override(s, o, diagnostics)) overrides.push_back(o);
   }
+  if (!diagnostics.empty()) {  // a malformed --set is an error, never ignored
+    fmt::print(stderr, "{}", diagnostics.format());
+    return 1;
+  }
   auto spec = load_pipeline(plan.pipeline, overrides, registry, diagnostics);
   if (!spec) {
     fmt::print(stderr, "{}", diagnostics.format());

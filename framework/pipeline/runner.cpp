@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "framework/plugin_host/guard.hpp"
 
@@ -120,9 +121,10 @@ const WorldSnapshot& PipelineRunner::poll_sources(const WorldSnapshot& world) {
   return polled_;
 }
 
-void PipelineRunner::set_health(std::uint32_t overruns, std::string driver_status) {
+void PipelineRunner::set_health(std::uint32_t overruns, std::string driver_status, bool hold) {
   overruns_ = overruns;
   driver_status_ = std::move(driver_status);
+  hold_ = hold;
 }
 
 CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
@@ -136,6 +138,12 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
     result.sink_ms = publish(world, result);
     return result;
   };
+  // Without the base's state (hanav live: stale odometry; no driver and no source refreshed the
+  // robot, whose stamp is then NaN) any plan would start from an old pose: hold still, say why.
+  if (hold_) return finish(Status(StatusCode::kFailedPrecondition, "holding still: " + driver_status_));
+  if (!std::isfinite(world.robot.stamp)) {
+    return finish(Status(StatusCode::kFailedPrecondition, "holding still: no robot state (no odometry this cycle)"));
+  }
   // A new navigation goal may come with any world (a source, the simulator's goal changes).
   if (world.goal && (!goal_ || !same_pose(*world.goal, *goal_))) set_goal(*world.goal);
   if (!goal_) return finish(Status::invalid("no goal set"));

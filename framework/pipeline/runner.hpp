@@ -49,7 +49,9 @@ class PipelineRunner {
   void set_goal(const Pose2D& goal);
   // What the clock and the base report, handed to the sinks with every later cycle (hanav live:
   // overruns so far and the driver's last non-ok status; the simulator leaves them 0 and empty).
-  void set_health(std::uint32_t overruns, std::string driver_status);
+  // With `hold` (the base's state is not known) the cycle plans nothing and hands the sinks a zero
+  // command with a failed-precondition status naming `driver_status`.
+  void set_health(std::uint32_t overruns, std::string driver_status, bool hold = false);
   CycleResult cycle(const WorldSnapshot& input);
   // Hands the sinks a last output with a zero command and `reason` as a failed-precondition status
   // (hanav live on shutdown: viewers and bases that listen to the sinks see the stop); no plans.
@@ -103,6 +105,7 @@ class PipelineRunner {
   std::string source_report_;
   std::uint32_t overruns_ = 0;
   std::string driver_status_;
+  bool hold_ = false;
   std::optional<Pose2D> goal_;
   bool need_plan_ = true;
   double last_plan_time_ = -1e300;

@@ -2,8 +2,8 @@
 // base and naoqi_driver2), `hanav live configs/pipelines/pepper.yaml` (pepper driver, dds_humans,
 // dds_goal, dds_publisher) and this test, which plays the tracker and RViz2. A goal sent on
 // rt/goal_pose takes the robot there; when the tracker stops, the planner reports stale humans
-// within the stale timeout; SIGTERM ends `hanav live` with a zero command as the last message on
-// rt/cmd_vel and the base's command at zero. And when `hanav live` is killed outright (no chance
+// within the stale timeout; SIGTERM while the base moves ends `hanav live` with a zero command as
+// the last message on rt/cmd_vel and the base's command at zero. And when `hanav live` is killed outright (no chance
 // to send anything), a base with a command timeout stops by itself.
 // The time from the goal to the first non-zero command is printed (a measurement, not asserted).
 // Loopback only, domains 120-121 (tests/README.md).
@@ -166,11 +166,11 @@ TEST(Live, FakePepperReachesAGoalFromGoalPoseAndStopsAtZero) {
       saw_human_band_or_status = true;
     });
   };
+  // First it holds still (no odometry yet), then, with odometry, it waits for a goal.
   ASSERT_TRUE(within(10.0, [&] {
     take_status();
-    return saw_human_band_or_status;
-  }));
-  EXPECT_NE(last_message.find("no goal"), std::string::npos) << last_message;
+    return saw_human_band_or_status && last_message.find("no goal") != std::string::npos;
+  })) << last_message;
 
   // RViz2's "2D Goal Pose": 3 m along +x.
   char map[] = "map";
@@ -216,7 +216,16 @@ TEST(Live, FakePepperReachesAGoalFromGoalPoseAndStopsAtZero) {
   EXPECT_GE(stale_after, 0.3);  // not before the stale timeout (0.5 s after the last message, sent up to 0.1 s before the stop)
   std::printf("tracker stopped -> 'stale humans' in the status after %.2f s\n", stale_after);
 
-  // SIGTERM: hanav live exits 0, the last command on rt/cmd_vel is zero, and so is the base's.
+  // A new goal; while the base is moving, SIGTERM: hanav live exits 0, the last command on
+  // rt/cmd_vel is zero, and so is the base's (fake_pepper, like naoqi_driver2, keeps its last one).
+  goal.pose_.position_ = {7.0, 2.0, 0.0};
+  ASSERT_TRUE(goal_writer.write(goal));
+  ASSERT_TRUE(within(20.0, [&] {
+    odom.take_all([&](const nav_msgs_msg_dds__Odometry_& o) {
+      speed = std::hypot(o.twist_.twist_.linear_.x_, o.twist_.twist_.linear_.y_);
+    });
+    return speed > 0.2;
+  })) << live.text();
   ASSERT_EQ(live.stop(SIGTERM), 0) << live.text();
   geometry_msgs_msg_dds__Twist_ last{};
   last.linear_.x_ = std::nan("");

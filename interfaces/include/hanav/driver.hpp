@@ -5,6 +5,10 @@
 // Lifecycle: configure -> reset(initial state) -> {read_state, send, step}* -> stop.
 // `send`, `read_state` and `step` are hot: no allocation, no throw, no logging. `stop` must always
 // succeed in bringing the base to a zero-velocity command.
+// Health: `send` returns a non-ok status when the base is not doing what it is told (a watchdog
+// stop, stale odometry, a suspected safety reflex) and `read_state` false when odometry is stale;
+// `hanav live` publishes both (CycleOutput::driver). Threading: the host calls every method from one
+// thread; a driver may run its own watchdog thread and must then guard its state against it.
 #pragma once
 
 #include "hanav/plugin.hpp"

@@ -58,6 +58,7 @@ ParamSchema PepperDriver::schema() {
 }
 
 Status PepperDriver::configure(const Params& params, PluginHost& host) {
+  if (watchdog_.joinable()) return {StatusCode::kFailedPrecondition, std::string(host.instance_name()) + ": configured twice"};
   instance_ = std::string(host.instance_name());
   frame_id_ = params.string("frame_id");
   limits_ = {params.real("max_vel_xy"), params.real("max_vel_theta"), params.real("max_acc_xy"), params.real("max_acc_theta")};
@@ -72,7 +73,6 @@ Status PepperDriver::configure(const Params& params, PluginHost& host) {
   reflex_time_s_ = params.real("reflex_time_s");
   still_speed_ = params.real("still_speed");
   still_turn_rate_ = params.real("still_turn_rate");
-  if (watchdog_.joinable()) return {StatusCode::kFailedPrecondition, instance_ + ": configured twice"};
   if (Status s = dds::open_participant(params, instance_, participant_); !s) return s;
   const std::string cmd_topic = params.string("cmd_topic");
   const std::string odom_topic = params.string("odom_topic");
@@ -132,17 +132,23 @@ Status PepperDriver::send(const Twist2D& command, double /*now*/) {
   if (!cmd_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": send before configure"};
   const Clock::time_point now = Clock::now();
   drain_odometry(now);
-  const double dt = last_send_ ? std::min(seconds(now - *last_send_), plan_timeout_s_) : plan_timeout_s_;
+  const double gap = last_send_ ? seconds(now - *last_send_) : 0.0;
+  const double dt = last_send_ ? std::min(gap, plan_timeout_s_) : plan_timeout_s_;
   last_send_ = now;
   last_zero_.reset();
+  // The watchdog stopped the base since the last command: say so once, then resume.
+  const bool watchdog_fired = watchdog_stops_ > watchdog_stops_seen_;
+  watchdog_stops_seen_ = watchdog_stops_;
   if (!finite(command)) {
     write(Twist2D{});
     moving_since_.reset();
+    reflex_reported_ = false;
     return Status::invalid(instance_ + ": non-finite command (zero sent)");
   }
-  if (odometry_stale(now)) {
+  if (!odom_arrival_ || odometry_stale(now)) {
     write(Twist2D{});
     moving_since_.reset();
+    reflex_reported_ = false;
     char text[96];
     if (odom_arrival_) {
       std::snprintf(text, sizeof text, ": odometry stale (last %.2f s ago): zero sent", seconds(now - *odom_arrival_));
@@ -153,6 +159,12 @@ Status PepperDriver::send(const Twist2D& command, double /*now*/) {
   }
   const Twist2D out = sdk::approach_twist(last_sent_, command, limits_, dt);
   write(out);
+  if (watchdog_fired) {
+    char text[128];
+    std::snprintf(text, sizeof text, ": watchdog: no command for %.2f s, zero was sent; resumed", gap);
+    moving_since_.reset();
+    return {StatusCode::kDeadlineExceeded, instance_ + text};
+  }
   // Safety reflex: the base refuses to move although it is told to (ecosystem.md §5.1).
   const bool commanded = std::hypot(out.vx, out.vy) > 2.0 * still_speed_ || std::abs(out.omega) > 2.0 * still_turn_rate_;
   const bool still = std::hypot(latest_.velocity.vx, latest_.velocity.vy) < still_speed_ &&

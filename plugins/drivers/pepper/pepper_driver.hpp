@@ -9,15 +9,16 @@
 //   speed max_vel_xy, turn rate max_vel_theta) and to the accelerations max_acc_xy / max_acc_theta
 //   from the last command sent (hanav::sdk::approach_twist over the time since that command, at
 //   most plan_timeout_s), is written to `cmd_topic`. A non-finite command writes zero and returns
-//   kInvalidArgument. When odometry is stale the command is not sent: zero is, and send returns
-//   kDeadlineExceeded. When the commands have been non-zero for reflex_time_s while odometry says
+//   kInvalidArgument. Before the first odometry sample and when odometry is stale the command is
+//   not sent: zero is, and send returns kDeadlineExceeded. When the commands have been non-zero for reflex_time_s while odometry says
 //   the robot stands still, send returns kStalled "suspected safety-reflex stop" (Pepper's
 //   external-collision avoidance stops a move when something enters its 0.4 m security zone,
 //   ALMotion/MoveFailed; naoqi_driver2 does not report it) and counts it once per episode.
 // - A watchdog thread (started by configure, joined by the destructor) checks every
 //   watchdog_period_s: when no command was sent for plan_timeout_s (the planner stopped: a crash, a
 //   hang, an overrun) or odometry is older than odom_timeout_s, it writes a zero twist, and again
-//   every zero_repeat_s while that lasts. The next `send` resumes.
+//   every zero_repeat_s while that lasts. The next `send` resumes and returns kDeadlineExceeded
+//   "watchdog: no command for … s, zero was sent; resumed" (once).
 // - `read_state`: the latest odometry as a map-frame pose (the odometry pose composed with the
 //   pose of the odometry frame in the map, origin_x/y/yaw: hanav has no localisation, so the map
 //   frame is where odometry started unless told), body velocity, stamp = the message's stamp.
@@ -27,7 +28,7 @@
 //   cannot be placed; simulations use sim_base); `step` does nothing.
 //
 // Threading: every method and the watchdog take one mutex; `send` and `read_state` do not allocate
-// (Cyclone's write may). Times inside are the steady clock's, not `now` (the watchdog has no other).
+// on their healthy path (Cyclone's write may; error messages are built). Times inside are the steady clock's, not `now` (the watchdog has no other).
 #pragma once
 
 #include <chrono>
@@ -104,6 +105,7 @@ class PepperDriver final : public Driver {
   RobotState latest_;
   std::optional<Clock::time_point> odom_arrival_;
   std::int64_t watchdog_stops_ = 0;
+  std::int64_t watchdog_stops_seen_ = 0;  // by send: the next send after a watchdog stop reports it
   std::int64_t reflex_suspicions_ = 0;
   std::int64_t rejected_odometry_ = 0;
 };

@@ -27,12 +27,6 @@ inline void add_connection_params(ParamSchema& schema, const std::string& topic,
                  .doc("configure waits up to this long for a writer of the topic (0: do not wait)"));
 }
 
-// Takes every sample waiting, oldest first (dds::Reader::take_all).
-template <class T, class F>
-void take_all(dds::Reader<T>& reader, F&& f) {
-  reader.take_all(f);
-}
-
 // Adds max_future_s and max_age_s: the checks of a sample's header stamp against this machine's
 // wall clock (ROS stamps are the sender's wall time).
 inline void add_stamp_params(ParamSchema& schema) {
@@ -80,7 +74,8 @@ class WriterLock {
  public:
   // True when a sample of `writer` (its publication handle) at host time `now` is to be used.
   bool accept(dds_instance_handle_t writer, double now, double stale_s) {
-    if (writer_ == 0 || writer == writer_ || !(now - last_ <= stale_s)) {
+    const double silent = now - last_;  // a clock that went back counts as silent, as the sources' staleness
+    if (writer_ == 0 || writer == writer_ || !(silent >= 0.0 && silent <= stale_s)) {
       writer_ = writer;
       last_ = now;
       return true;

@@ -26,7 +26,7 @@ Status DdsGoalSource::poll(double /*now*/, WorldSnapshot& world) {
   if (!reader_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": poll before configure"};
   std::int64_t refused = 0;
   const char* why = "";
-  sources::take_all(reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& msg) {
+  reader_.take_all([&](const geometry_msgs_msg_dds__PoseStamped_& msg) {
     const auto& p = msg.pose_.position_;
     const double yaw = dds::yaw_of(msg.pose_.orientation_);  // roll and pitch are ignored
     if (msg.header_.frame_id_ == nullptr || frame_id_ != msg.header_.frame_id_) {

@@ -4,7 +4,8 @@
 // the fake Pepper agree.
 //
 //   Pose2D next = hanav::sdk::integrate_twist(pose, {0.3, 0.0, 0.5}, 0.02);
-//   Twist2D v = hanav::sdk::approach_twist(v, command, {0.55, 0.55, 3.0}, dt);
+//   const hanav::sdk::PlanarLimits pepper{0.55, 2.0, 0.55, 3.0};  // speed, turn rate, their accelerations
+//   velocity = hanav::sdk::approach_twist(velocity, command, pepper, dt);
 //
 // Hot-path safe: no allocation, no throw (ABI 1.3; inline, so a plugin owns its copy).
 #pragma once

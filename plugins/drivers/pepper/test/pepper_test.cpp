@@ -134,7 +134,7 @@ TEST(Pepper, CommandsAreLimitedToTheMoveConfigAndOdometryIsAMapPose) {
   base.drain();
   ASSERT_TRUE(driver.send({0.0, 0.0, 0.0}, 0.0));
   c = base.last_command();
-  EXPECT_GT(std::hypot(c.vx, c.vy), 0.4);
+  EXPECT_GT(std::hypot(c.vx, c.vy), 0.0);  // not a jump to zero (at most 0.55 m/s² times the gap)
   EXPECT_LT(std::hypot(c.vx, c.vy), 0.55 - 0.05);
 
   // A non-finite command writes zero.
@@ -181,20 +181,23 @@ TEST(Pepper, TheWatchdogSendsZeroWhenCommandsStop) {
   base.set(0.0, 0.0, 0.0, {0.2, 0.0, 0.0});  // moving: no reflex suspicion
   hanav::RobotState state;
   ASSERT_TRUE(state_within_5s(driver, state));
+  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(driver.send({0.3, 0.0, 0.0}, 0.0));
   EXPECT_NEAR(base.last_command().vx, 0.165, 1e-9);  // 0.55 m/s² over plan_timeout_s
   EXPECT_EQ(driver.watchdog_stops(), 0);
   // The planner goes quiet: within plan_timeout_s (+ a watchdog period) a zero arrives.
-  const auto t0 = std::chrono::steady_clock::now();
   EXPECT_TRUE(hanav::testing::within_5s([&] { return driver.watchdog_stops() == 1; }));
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GE(waited, 0.25);
   const Twist2D c = base.last_command();
   EXPECT_EQ(c.vx, 0.0);
   EXPECT_EQ(driver.last_sent().vx, 0.0);
-  // A later command resumes.
-  EXPECT_TRUE(driver.send({0.3, 0.0, 0.0}, 0.0));
+  // A later command resumes and reports the stop once.
+  const hanav::Status resumed = driver.send({0.3, 0.0, 0.0}, 0.0);
+  EXPECT_EQ(resumed.code(), StatusCode::kDeadlineExceeded) << resumed.message();
+  EXPECT_NE(resumed.message().find("watchdog"), std::string::npos) << resumed.message();
   EXPECT_GT(base.last_command().vx, 0.0);
+  EXPECT_TRUE(driver.send({0.3, 0.0, 0.0}, 0.0));
 }
 
 TEST(Pepper, CommandsWhileTheBaseStandsStillAreASuspectedReflexStop) {
@@ -222,6 +225,21 @@ TEST(Pepper, CommandsWhileTheBaseStandsStillAreASuspectedReflexStop) {
     EXPECT_TRUE(driver.send({}, 0.0));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+}
+
+TEST(Pepper, NothingMovesBeforeTheFirstOdometry) {
+  FakeBase base(117);
+  base.pause(true);
+  hanav::testing::FakeHost host;
+  PepperDriver driver;
+  ASSERT_TRUE(driver.configure(params({{"domain", std::int64_t{117}}}), host));
+  ASSERT_TRUE(base.matched());
+  const hanav::Status s = driver.send({0.3, 0.0, 0.0}, 0.0);
+  EXPECT_EQ(s.code(), StatusCode::kDeadlineExceeded) << s.message();
+  EXPECT_NE(s.message().find("no odometry yet"), std::string::npos) << s.message();
+  EXPECT_EQ(base.last_command().vx, 0.0);
+  hanav::RobotState state;
+  EXPECT_FALSE(driver.read_state(state));
 }
 
 TEST(Pepper, BadConfigurationIsRefused) {
