@@ -119,8 +119,10 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   log::info("live: {} at {} Hz{}", live.pipeline, spec->rate_hz,
             live.duration > 0.0 ? fmt::format(" for {} s", live.duration) : std::string(" until SIGINT/SIGTERM"));
   LiveStats stats;
-  stats.sink_ms.reserve(static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0)));
-  stats.cycle_ms.reserve(static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0)));
+  // The samples kept for the percentiles: the whole run, or its first hour without --duration.
+  const auto samples = static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0));
+  stats.sink_ms.reserve(samples);
+  stats.cycle_ms.reserve(samples);
   WorldSnapshot world;
   RobotState robot;
   std::string driver_status;

@@ -77,11 +77,11 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
     Status s = writer.open(participant_, topic, qos);
     return s ? s : Status(s.code(), instance_ + ": " + key + " '" + topic + "': " + s.message());
   };
-  const dds::QosProfile latched{params.boolean("reliable"), 1, true};
+  latched_ = {params.boolean("reliable"), 1, true};  // the global path and the costmaps
   const auto open_latched = [&](auto& writer, const char* key) -> Status {
     const std::string topic = params.string(key);
     if (topic.empty()) return Status::ok();
-    Status s = writer.open(participant_, topic, latched);
+    Status s = writer.open(participant_, topic, latched_);
     return s ? s : Status(s.code(), instance_ + ": " + key + " '" + topic + "': " + s.message());
   };
   for (Status s : {open(cmd_vel_, "cmd_vel_topic"), open(local_plan_, "local_plan_topic"),
@@ -271,7 +271,7 @@ void DdsPublisherSink::publish_costmaps(const CycleOutput& cycle, Status& first_
       costmap_topics_.push_back(std::make_unique<CostmapTopic>());
       topic = costmap_topics_.back().get();
       topic->name = std::string(snapshot.name);
-      if (Status s = topic->writer.open(participant_, costmap_prefix_ + topic->name, dds::QosProfile::latched()); !s) {
+      if (Status s = topic->writer.open(participant_, costmap_prefix_ + topic->name, latched_); !s) {
         topic->open_failed = true;
         count(Status(s.code(), "costmap topic '" + costmap_prefix_ + topic->name + "': " + s.message()), first_failure);
       }

@@ -93,6 +93,7 @@ class DdsPublisherSink final : public Sink {
   std::vector<std::int32_t> banded_;
   std::string mode_text_, status_text_, message_text_;
   std::string costmap_prefix_;
+  dds::QosProfile latched_;  // transient local, depth 1, reliability as `reliable`
   double costmap_period_s_ = 1.0;
   std::vector<std::unique_ptr<CostmapTopic>> costmap_topics_;
   std::vector<std::int8_t> grid_;
