@@ -26,6 +26,7 @@ hanav_unit_test(cli_test unit/cli_test.cpp)
 add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run_log hanav_lm hanav_velocity
                  hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
 hanav_unit_test(layered_costmap_test unit/layered_costmap_test.cpp)
+hanav_unit_test(time_histogram_test unit/time_histogram_test.cpp)
 add_subdirectory(integration)
 hanav_unit_test(band_planner_test unit/band_planner_test.cpp)
 hanav_unit_test(liveness_test unit/liveness_test.cpp)

@@ -114,4 +114,5 @@ nodes:
   humans_in: {kind: source, plugin: dds_humans, params: {domain: 0, stale_after_s: 0.5}}
   goal_in: {kind: source, plugin: dds_goal, params: {domain: 0}}
   # What the planner does, for RViz2 / ros2 topic echo (docs/ros2.md).
-  publish: {kind: sink, plugin: dds_publisher, params: {domain: 0}}
+  # Wall-clock stamps, as ROS 2 nodes stamp theirs: RViz2 and tf compare them with the clock.
+  publish: {kind: sink, plugin: dds_publisher, params: {domain: 0, stamps: wall}}

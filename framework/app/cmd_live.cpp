@@ -18,6 +18,7 @@
 #include "framework/app/commands.hpp"
 #include "framework/config/pipeline.hpp"
 #include "framework/core/log.hpp"
+#include "framework/core/time_histogram.hpp"
 #include "framework/pipeline/pipeline.hpp"
 #include "framework/pipeline/runner.hpp"
 #include "framework/plugin_host/guard.hpp"
@@ -39,17 +40,10 @@ struct LiveStats {
   long driver_faults = 0;   // cycles whose send or read_state failed
   long source_faults = 0;   // cycles with a source's non-ok status
   long failed_cycles = 0;   // cycles whose status was not ok (zero command)
-  std::vector<float> cycle_ms;  // the whole period's work: odometry, cycle, sinks, send
-  std::vector<float> sink_ms;   // the sinks' share of it
+  TimeHistogram cycle_ms;  // the whole period's work: odometry, cycle, sinks, send
+  TimeHistogram sink_ms;   // the sinks' share of it
   double goal_reached_at = -1.0;
 };
-
-double percentile(std::vector<float> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 }  // namespace
 
@@ -118,11 +112,7 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   const auto period_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
   log::info("live: {} at {} Hz{}", live.pipeline, spec->rate_hz,
             live.duration > 0.0 ? fmt::format(" for {} s", live.duration) : std::string(" until SIGINT/SIGTERM"));
-  LiveStats stats;
-  // The samples kept for the percentiles: the whole run, or its first hour without --duration.
-  const auto samples = static_cast<std::size_t>(std::min(1e6, live.duration > 0.0 ? live.duration * spec->rate_hz + 2 : 36000.0));
-  stats.sink_ms.reserve(samples);
-  stats.cycle_ms.reserve(samples);
+  LiveStats stats;  // the whole run's, in fixed memory
   WorldSnapshot world;
   RobotState robot;
   std::string driver_status;
@@ -158,6 +148,9 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
       have_state = read;
       if (!read) driver_status = "no odometry from the base (none yet or stale)";
       world.robot = robot;
+      // Fresh odometry (read_state is false on stale): stamped on this loop's clock, as the
+      // sources stamp what they receive (a driver's own stamps are the sender's wall time).
+      if (read) world.robot.stamp = t;
     }
     runner->set_health(stats.overruns, driver_status, !have_state);
     const CycleResult result = runner->cycle(world);  // zero command while holding (no state)
@@ -172,10 +165,8 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
     if (!result.status) ++stats.failed_cycles;
     if (!runner->source_report().empty()) ++stats.source_faults;
     const Clock::time_point done = Clock::now();
-    if (stats.cycle_ms.size() < stats.cycle_ms.capacity()) {
-      stats.cycle_ms.push_back(static_cast<float>(std::chrono::duration<double, std::milli>(done - start).count()));
-      stats.sink_ms.push_back(static_cast<float>(result.sink_ms));
-    }
+    stats.cycle_ms.add(std::chrono::duration<double, std::milli>(done - start).count());
+    stats.sink_ms.add(result.sink_ms);
     if (result.goal_reached && stats.goal_reached_at < 0.0) {
       stats.goal_reached_at = t;
       log::info("live: goal reached at {:.2f} s", t);
@@ -222,11 +213,11 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
                       {"failed_cycles", stats.failed_cycles},
                       {"driver_faults", stats.driver_faults},
                       {"source_faults", stats.source_faults},
-                      {"cycle_ms_p50", percentile(stats.cycle_ms, 0.5)},
-                      {"cycle_ms_p99", percentile(stats.cycle_ms, 0.99)},
-                      {"sink_ms_p50", percentile(stats.sink_ms, 0.5)},
-                      {"sink_ms_p99", percentile(stats.sink_ms, 0.99)},
-                      {"cycle_ms_max", stats.cycle_ms.empty() ? 0.0 : *std::max_element(stats.cycle_ms.begin(), stats.cycle_ms.end())},
+                      {"cycle_ms_p50", stats.cycle_ms.percentile(0.5)},
+                      {"cycle_ms_p99", stats.cycle_ms.percentile(0.99)},
+                      {"sink_ms_p50", stats.sink_ms.percentile(0.5)},
+                      {"sink_ms_p99", stats.sink_ms.percentile(0.99)},
+                      {"cycle_ms_max", stats.cycle_ms.max()},
                       {"goal_reached_s", stats.goal_reached_at >= 0.0 ? nlohmann::json(stats.goal_reached_at) : nlohmann::json()}};
   fmt::print(stderr,
              "live: {} after {:.1f} s: {} cycles, {} overruns ({:.2f} % on time), {} failed, driver faults {}, source faults {}, "

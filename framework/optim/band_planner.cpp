@@ -6,13 +6,13 @@
 #include <cmath>
 
 #include "framework/plugin_host/guard.hpp"
+#include "hanav/sdk/kinematics.hpp"
 
 namespace hanav::framework::optim {
 
 namespace {
 
-bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
-bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
+using sdk::finite;
 
 constexpr double kConstraintTolerance = 1e-3;  // largest accepted violation of a hard constraint
 

@@ -144,11 +144,12 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
   if (!std::isfinite(world.robot.stamp)) {
     return finish(Status(StatusCode::kFailedPrecondition, "holding still: no robot state (no odometry this cycle)"));
   }
+  // The layers see the humans as the previous decision assessed them; the policy this cycle's
+  // costmap. Before any goal too: a viewer sees the costmaps of a robot waiting for one, as Nav2's.
+  if (Status s = update_costmaps(modes_->marked(world)); !s) return finish(s);
   // A new navigation goal may come with any world (a source, the simulator's goal changes).
   if (world.goal && (!goal_ || !same_pose(*world.goal, *goal_))) set_goal(*world.goal);
   if (!goal_) return finish(Status::invalid("no goal set"));
-  // The layers see the humans as the previous decision assessed them; the policy this cycle's costmap.
-  if (Status s = update_costmaps(modes_->marked(world)); !s) return finish(s);
   ModeInput mode_input;
   mode_input.world = &world;
   mode_input.costmap = local_costmap_ != nullptr ? &local_costmap_->costmap() : nullptr;

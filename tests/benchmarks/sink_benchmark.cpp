@@ -4,6 +4,9 @@
 // per topic in this process (loopback, domain 190); and the rarer cycles that also publish a new
 // global path (every re-plan) or both costmaps (at most once a second). The cycle without the sink
 // is the same cycle minus this time: the runner calls each sink after the cycle's own work.
+// `cycle` is what the control cycle pays (consume: the copy handed to the sink's publishing
+// thread; the thread's work is waited for outside the timing, as a 10 Hz cycle leaves it 100 ms);
+// `all_work` times consume and flush together: the serialisation and writes the thread does.
 //   build/tests/benchmarks/hanav_sink_benchmarks
 #include <benchmark/benchmark.h>
 
@@ -54,7 +57,9 @@ struct BusyCycle {
 
 enum class Load { kSteady, kReplanEveryCycle, kCostmapsEveryCycle };
 
-void consume(benchmark::State& state, bool listening, Load load) {
+enum class Measure { kCycle, kAllWork };
+
+void consume(benchmark::State& state, bool listening, Load load, Measure measure) {
   hf::PluginRegistry registry;
   hf::PluginSearchPath path;
   path.entries = {HANAV_PLUGIN_DIR};
@@ -104,6 +109,13 @@ void consume(benchmark::State& state, bool listening, Load load) {
     if (load == Load::kCostmapsEveryCycle)
       for (hanav::CostmapSnapshot& c : costmaps) ++c.version;
     benchmark::DoNotOptimize(sink->consume(cycle.out));
+    if (measure == Measure::kAllWork) {
+      benchmark::DoNotOptimize(sink->flush());
+    } else {
+      state.PauseTiming();
+      benchmark::DoNotOptimize(sink->flush());
+      state.ResumeTiming();
+    }
     if (listening && ++n % 8 == 0) {  // the readers' history is kept short (not timed)
       state.PauseTiming();
       cmd.take_all([](const auto&) {});
@@ -119,12 +131,21 @@ void consume(benchmark::State& state, bool listening, Load load) {
 }
 
 // A cycle as most are: the global path unchanged since the last re-plan, the costmaps not due.
-BENCHMARK_CAPTURE(consume, steady/no_reader, false, Load::kSteady)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(consume, steady/one_reader_per_topic, true, Load::kSteady)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, steady/no_reader/cycle, false, Load::kSteady, Measure::kCycle)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, steady/one_reader_per_topic/cycle, true, Load::kSteady, Measure::kCycle)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, steady/one_reader_per_topic/all_work, true, Load::kSteady, Measure::kAllWork)
+    ->Unit(benchmark::kMicrosecond);
 // A re-planning cycle (every replan_period, 2 s): the 300-pose global path too.
-BENCHMARK_CAPTURE(consume, replan/one_reader_per_topic, true, Load::kReplanEveryCycle)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, replan/one_reader_per_topic/cycle, true, Load::kReplanEveryCycle, Measure::kCycle)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, replan/one_reader_per_topic/all_work, true, Load::kReplanEveryCycle, Measure::kAllWork)
+    ->Unit(benchmark::kMicrosecond);
 // A cycle that also publishes both costmaps (at most once per costmap_period_s, 1 s).
-BENCHMARK_CAPTURE(consume, costmaps/one_reader_per_topic, true, Load::kCostmapsEveryCycle)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, costmaps/one_reader_per_topic/cycle, true, Load::kCostmapsEveryCycle, Measure::kCycle)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(consume, costmaps/one_reader_per_topic/all_work, true, Load::kCostmapsEveryCycle, Measure::kAllWork)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

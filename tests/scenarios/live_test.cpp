@@ -1,13 +1,14 @@
 // The live chain without a robot (issue #11): three processes on loopback DDS - `fake_pepper` (the
 // base and naoqi_driver2), `hanav live configs/pipelines/pepper.yaml` (pepper driver, dds_humans,
 // dds_goal, dds_publisher) and this test, which plays the tracker and RViz2. A goal sent on
-// rt/goal_pose takes the robot there; when the tracker stops, the planner reports stale humans
+// rt/goal_pose takes the robot there (its costmaps are published before the goal); when the tracker stops, the planner reports stale humans
 // within the stale timeout; SIGTERM while the base moves ends `hanav live` with a zero command as
 // the last message on rt/cmd_vel and the base's command at zero. And when `hanav live` is killed outright (no chance
 // to send anything), a base with a command timeout stops by itself.
 // The time from the goal to the first non-zero command is printed (a measurement, not asserted).
 // Loopback only, domains 120-121 (tests/README.md).
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -43,15 +44,17 @@ struct Child {
     Child c;
     c.out = stem.string() + ".out";
     c.err = stem.string() + ".err";
+    // Everything the child needs is ready before fork: this process has DDS threads, so the child
+    // may only make async-signal-safe calls (open, dup2, execv, _exit) until it execs.
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const std::string out = c.out.string(), err = c.err.string();
     c.pid = fork();
     if (c.pid == 0) {
-      FILE* o = std::freopen(c.out.c_str(), "w", stdout);
-      FILE* e = std::freopen(c.err.c_str(), "w", stderr);
-      (void)o;
-      (void)e;
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
+      const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (o < 0 || e < 0 || dup2(o, STDOUT_FILENO) < 0 || dup2(e, STDERR_FILENO) < 0) _exit(126);
       execv(args[0], args.data());
       _exit(127);
     }
@@ -154,6 +157,8 @@ TEST(Live, FakePepperReachesAGoalFromGoalPoseAndStopsAtZero) {
   ASSERT_TRUE(cmd.open(rviz, "rt/cmd_vel", {true, 1000, false}));
   ASSERT_TRUE(odom.open(rviz, "rt/naoqi_driver/odom"));
   ASSERT_TRUE(status.open(rviz, "rt/hanav/status", {true, 1000, false}));
+  hd::Reader<nav_msgs_msg_dds__OccupancyGrid_> global_costmap;
+  ASSERT_TRUE(global_costmap.open(rviz, "rt/hanav/global_costmap", hd::QosProfile::latched()));
   Tracker tracker(rviz, 3.5, 3.5);  // standing aside of the way
 
   // hanav live is up when its goal reader and its status writer are matched.
@@ -171,6 +176,12 @@ TEST(Live, FakePepperReachesAGoalFromGoalPoseAndStopsAtZero) {
     take_status();
     return saw_human_band_or_status && last_message.find("no goal") != std::string::npos;
   })) << last_message;
+  // Waiting for a goal, it already publishes its costmaps (a viewer sees the map first, as with Nav2).
+  std::uint32_t grid_cells = 0;
+  ASSERT_TRUE(within(10.0, [&] {
+    global_costmap.take_all([&](const nav_msgs_msg_dds__OccupancyGrid_& g) { grid_cells = g.data_._length; });
+    return grid_cells > 0;
+  })) << "no global costmap before the goal";
 
   // RViz2's "2D Goal Pose": 3 m along +x.
   char map[] = "map";

@@ -25,7 +25,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int /*signal*/) { g_stop = true; }
 
-bool finite(const hanav::Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
 
 }  // namespace
 
@@ -88,7 +87,7 @@ int main(int argc, char** argv) {
     if (duration > 0.0 && t >= duration) break;
     cmd.take_all([&](const geometry_msgs_msg_dds__Twist_& m) {
       const hanav::Twist2D c{m.linear_.x_, m.linear_.y_, m.angular_.z_};
-      command = finite(c) ? c : hanav::Twist2D{};  // ALMotion ignores what it cannot use
+      command = hanav::sdk::finite(c) ? c : hanav::Twist2D{};  // ALMotion ignores what it cannot use
       last_command_at = t;
       ++commands;
     });

@@ -12,14 +12,6 @@ namespace {
 
 double seconds(PepperDriver::Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
-
-// The map pose of odometry pose `p` when the odometry frame's origin is at `origin` in the map.
-Pose2D compose(const Pose2D& origin, const Pose2D& p) {
-  const double c = std::cos(origin.theta);
-  const double s = std::sin(origin.theta);
-  return {origin.x + c * p.x - s * p.y, origin.y + s * p.x + c * p.y, normalize_angle(origin.theta + p.theta)};
-}
 
 }  // namespace
 
@@ -29,15 +21,12 @@ ParamSchema PepperDriver::schema() {
   schema.add(ParamSpec::string("cmd_topic", "rt/cmd_vel").doc("naoqi_driver2 subscribes /cmd_vel (geometry_msgs/Twist)"));
   schema.add(ParamSpec::string("odom_topic", "rt/naoqi_driver/odom")
                  .doc("naoqi_driver2 publishes <namespace>/odom (nav_msgs/Odometry, 15 Hz; namespace naoqi_driver)"));
-  schema.add(ParamSpec::string("frame_id", "odom").doc("odometry in another frame is refused"));
   // NAOqi move config (ecosystem.md §5.1): the default is Pepper's maximum; the minimum is NAOqi's.
   schema.add(ParamSpec::real("max_vel_xy", 0.55).unit("m/s").range(0.1, 0.55).doc("planar speed limit (MaxVelXY)"));
   schema.add(ParamSpec::real("max_vel_theta", 2.0).unit("rad/s").range(0.2, 2.0).doc("turn rate limit (MaxVelTheta)"));
   schema.add(ParamSpec::real("max_acc_xy", 0.55).unit("m/s^2").range(0.1, 0.55).doc("planar acceleration limit (MaxAccXY)"));
   schema.add(ParamSpec::real("max_acc_theta", 3.0).unit("rad/s^2").range(0.1, 3.0).doc("turn acceleration limit (MaxAccTheta)"));
-  schema.add(ParamSpec::real("origin_x", 0.0).unit("m").doc("x of the odometry frame's origin in the map frame"));
-  schema.add(ParamSpec::real("origin_y", 0.0).unit("m").doc("y of the odometry frame's origin in the map frame"));
-  schema.add(ParamSpec::real("origin_yaw", 0.0).unit("rad").doc("heading of the odometry frame in the map frame"));
+  sources::add_odometry_params(schema, "odom");
   schema.add(ParamSpec::real("plan_timeout_s", 0.5)
                  .unit("s")
                  .range(0.05, 10.0)
@@ -60,12 +49,9 @@ ParamSchema PepperDriver::schema() {
 Status PepperDriver::configure(const Params& params, PluginHost& host) {
   if (watchdog_.joinable()) return {StatusCode::kFailedPrecondition, std::string(host.instance_name()) + ": configured twice"};
   instance_ = std::string(host.instance_name());
-  frame_id_ = params.string("frame_id");
   limits_ = {params.real("max_vel_xy"), params.real("max_vel_theta"), params.real("max_acc_xy"), params.real("max_acc_theta")};
-  origin_ = {params.real("origin_x"), params.real("origin_y"), params.real("origin_yaw")};
-  if (!std::isfinite(origin_.x) || !std::isfinite(origin_.y) || !std::isfinite(origin_.theta)) {
-    return Status::invalid(instance_ + ": origin_x, origin_y and origin_yaw must be finite");
-  }
+  // Odometry faster than twice the limits is not Pepper's.
+  if (Status s = odometry_.configure(params, instance_, 2.0 * limits_.max_speed, 2.0 * limits_.max_turn_rate); !s) return s;
   plan_timeout_s_ = params.real("plan_timeout_s");
   odom_timeout_s_ = params.real("odom_timeout_s");
   watchdog_period_s_ = params.real("watchdog_period_s");
@@ -105,21 +91,32 @@ void PepperDriver::write(const Twist2D& twist) {
 }
 
 void PepperDriver::drain_odometry(Clock::time_point now) {
-  odom_.take_all([&](const nav_msgs_msg_dds__Odometry_& msg) {
-    const auto& p = msg.pose_.pose_.position_;
-    const double yaw = dds::yaw_of(msg.pose_.pose_.orientation_);
-    const Twist2D v{msg.twist_.twist_.linear_.x_, msg.twist_.twist_.linear_.y_, msg.twist_.twist_.angular_.z_};
-    const bool frame_ok = msg.header_.frame_id_ != nullptr && frame_id_ == msg.header_.frame_id_;
-    const bool plausible = std::hypot(v.vx, v.vy) <= 2.0 * limits_.max_speed && std::abs(v.omega) <= 2.0 * limits_.max_turn_rate;
-    if (!frame_ok || !std::isfinite(p.x_) || !std::isfinite(p.y_) || !std::isfinite(yaw) || !finite(v) || !plausible) {
+  const double now_s = seconds(now.time_since_epoch());
+  odom_.take_all([&](const nav_msgs_msg_dds__Odometry_& msg, const dds_sample_info_t& info) {
+    RobotState state;
+    if (const char* why = odometry_.accept(msg, info.publication_handle, now_s, odom_timeout_s_, state); why != nullptr) {
       ++rejected_odometry_;
+      ++refused_since_send_;
+      last_refusal_ = why;
       return;
     }
-    latest_.pose = compose(origin_, {p.x_, p.y_, yaw});
-    latest_.velocity = v;
+    latest_.pose = state.pose;
+    latest_.velocity = state.velocity;
     latest_.stamp = static_cast<double>(msg.header_.stamp_.sec_) + 1e-9 * static_cast<double>(msg.header_.stamp_.nanosec_);
     odom_arrival_ = now;
   });
+}
+
+Status PepperDriver::refusals() {
+  if (refused_since_send_ == 0) return Status::ok();
+  char text[224];
+  std::snprintf(text, sizeof text,
+                ": refused %lld odometry sample(s) (%lld in all) since the last command, the last for %s (frame_id must "
+                "be '%s')",
+                static_cast<long long>(refused_since_send_), static_cast<long long>(rejected_odometry_), last_refusal_,
+                odometry_.frame_id().c_str());
+  refused_since_send_ = 0;
+  return Status::invalid(instance_ + text);
 }
 
 bool PepperDriver::odometry_stale(Clock::time_point now) const {
@@ -139,7 +136,7 @@ Status PepperDriver::send(const Twist2D& command, double /*now*/) {
   // The watchdog stopped the base since the last command: say so once, then resume.
   const bool watchdog_fired = watchdog_stops_ > watchdog_stops_seen_;
   watchdog_stops_seen_ = watchdog_stops_;
-  if (!finite(command)) {
+  if (!sdk::finite(command)) {
     write(Twist2D{});
     moving_since_.reset();
     reflex_reported_ = false;
@@ -172,11 +169,11 @@ Status PepperDriver::send(const Twist2D& command, double /*now*/) {
   if (!commanded || !still) {
     moving_since_.reset();
     reflex_reported_ = false;
-    return Status::ok();
+    return refusals();
   }
   if (!moving_since_) moving_since_ = now;
   const double held = seconds(now - *moving_since_);
-  if (held < reflex_time_s_) return Status::ok();
+  if (held < reflex_time_s_) return refusals();
   if (!reflex_reported_) ++reflex_suspicions_;
   reflex_reported_ = true;
   char text[160];

@@ -21,9 +21,13 @@
 //   "watchdog: no command for … s, zero was sent; resumed" (once).
 // - `read_state`: the latest odometry as a map-frame pose (the odometry pose composed with the
 //   pose of the odometry frame in the map, origin_x/y/yaw: hanav has no localisation, so the map
-//   frame is where odometry started unless told), body velocity, stamp = the message's stamp.
-//   False before the first sample and when odometry is stale. Samples in another frame, with
-//   non-finite or zero-length values, or faster than twice the limits, are refused and counted.
+//   frame is where odometry started unless told), body velocity, stamp = the message's stamp
+//   (`hanav live` stamps it with its own clock). False before the first sample and when odometry
+//   is stale. Samples are checked as the dds_odometry source checks them (common/odometry.hpp):
+//   another frame, non-finite or zero-length values, faster than twice the limits, a stamp from
+//   the future or the far past (max_future_s, max_age_s), or a second publisher while the first
+//   talks: refused and counted, and the next healthy `send` returns kInvalidArgument "refused N
+//   odometry sample(s) (M in all) since the last command, the last for …".
 // - `stop()`: writes zero now (shutdown, faults); `reset` returns kNotImplemented (a real base
 //   cannot be placed; simulations use sim_base); `step` does nothing.
 //
@@ -39,6 +43,7 @@
 #include <string>
 #include <thread>
 
+#include "common/odometry.hpp"
 #include "hanav/dds/dds.hpp"
 #include "hanav/driver.hpp"
 #include "hanav/params.hpp"
@@ -74,6 +79,8 @@ class PepperDriver final : public Driver {
   // Takes the odometry waiting (mutex held).
   void drain_odometry(Clock::time_point now);
   [[nodiscard]] bool odometry_stale(Clock::time_point now) const;
+  // kInvalidArgument naming the odometry refused since the last report, or ok (mutex held).
+  Status refusals();
   void write(const Twist2D& twist);  // mutex held
 
   mutable std::mutex mutex_;
@@ -85,9 +92,8 @@ class PepperDriver final : public Driver {
   dds::Writer<geometry_msgs_msg_dds__Twist_> cmd_;
   dds::Reader<nav_msgs_msg_dds__Odometry_> odom_;
   std::string instance_ = "pepper";
-  std::string frame_id_ = "odom";
+  sources::OdometryFilter odometry_;
   sdk::PlanarLimits limits_;
-  Pose2D origin_;
   double plan_timeout_s_ = 0.5;
   double odom_timeout_s_ = 0.5;
   double watchdog_period_s_ = 0.05;
@@ -108,6 +114,8 @@ class PepperDriver final : public Driver {
   std::int64_t watchdog_stops_seen_ = 0;  // by send: the next send after a watchdog stop reports it
   std::int64_t reflex_suspicions_ = 0;
   std::int64_t rejected_odometry_ = 0;
+  std::int64_t refused_since_send_ = 0;  // reported by the next send
+  const char* last_refusal_ = "";
 };
 
 }  // namespace hanav::plugins

@@ -8,11 +8,7 @@
 
 namespace hanav::plugins {
 
-namespace {
-
-bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
-
-}  // namespace
+using sdk::finite;
 
 ParamSchema SimBaseDriver::schema() {
   ParamSchema schema;

@@ -18,13 +18,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "hanav/sdk/kinematics.hpp"
 #include "hanav/types.hpp"
 #include "hanav/world.hpp"
 
 namespace hanav::mode_policies {
 
-inline bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
-inline bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
+using sdk::finite;
 // A track the policies can reason about: finite pose, velocity and radius.
 inline bool usable(const HumanTrack& h) { return finite(h.pose) && finite(h.velocity) && std::isfinite(h.radius); }
 

@@ -24,6 +24,9 @@ ParamSchema DdsPublisherSink::schema() {
   ParamSchema schema;
   dds::add_participant_params(schema);
   schema.add(ParamSpec::string("frame_id", "map").doc("frame of every stamped message"));
+  schema.add(ParamSpec::string("stamps", "cycle")
+                 .doc("header stamps: 'cycle' (the cycle's time: simulated in hanav run) or 'wall' (this machine's "
+                      "clock at consume, as ROS 2 nodes stamp: RViz2 and tf expect it live)"));
   // Not rt/cmd_vel by default: that is the robot base's topic, the driver's to write (the pepper
   // driver clamps and watches it). A simulated run publishing there would drive any base listening.
   schema.add(ParamSpec::string("cmd_vel_topic", "rt/hanav/cmd_vel")
@@ -47,6 +50,9 @@ ParamSchema DdsPublisherSink::schema() {
                  .range(0.01, 1000.0)
                  .doc("human plans: a vertex planned this far ahead gets the last colour of the time scale"));
   schema.add(ParamSpec::real("line_width", 0.05).unit("m").range(0.001, 10.0).doc("human plans: line width"));
+  schema.add(ParamSpec::integer("queue", 8)
+                 .range(1, 1000)
+                 .doc("cycles that may wait for the publishing thread; a cycle beyond them is dropped and counted"));
   schema.add(ParamSpec::real("wait_for_readers_s", 0.0)
                  .unit("s")
                  .range(0.0, 60.0)
@@ -63,7 +69,16 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
   if (!(colour_span_s_ > 0.0) || !std::isfinite(colour_span_s_) || !(line_width_ > 0.0) || !std::isfinite(line_width_)) {
     return Status::invalid(instance_ + ": colour_span_s and line_width must be finite and > 0");
   }
+  const std::int64_t queue = params.integer("queue");
+  if (queue < 1 || queue > 1000) return Status::invalid(instance_ + ": queue must be in 1..1000");
+  if (thread_.joinable()) return {StatusCode::kFailedPrecondition, instance_ + ": configured twice"};
+  queue_limit_ = static_cast<std::size_t>(queue);
   frame_id_ = params.string("frame_id");
+  const std::string stamps = params.string("stamps");
+  if (stamps != "cycle" && stamps != "wall") {
+    return Status::invalid(instance_ + ": stamps must be 'cycle' or 'wall' (got '" + stamps + "')");
+  }
+  wall_stamps_ = stamps == "wall";
   costmap_prefix_ = params.string("costmap_topic_prefix");
   costmap_period_s_ = params.real("costmap_period_s");
   if (!(costmap_period_s_ >= 0.0) || !std::isfinite(costmap_period_s_)) {
@@ -99,19 +114,50 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
     while (!all_read() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (!all_read()) host.log(LogLevel::kWarn, instance_ + ": not every topic has a reader after wait_for_readers_s");
   }
+  thread_ = std::thread([this] { run_thread(); });
   return Status::ok();
 }
 
-Status DdsPublisherSink::flush() {
-  if (failed_writes_ == 0) return Status::ok();
-  return Status::internal(instance_ + ": " + std::to_string(failed_writes_) + " samples could not be written in " +
-                          std::to_string(cycles_) + " cycles");
+DdsPublisherSink::~DdsPublisherSink() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;  // the thread writes what is queued, then ends
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
 }
 
-void DdsPublisherSink::count(const Status& s, Status& first_failure) {
+std::int64_t DdsPublisherSink::cycles_published() const {
+  const std::lock_guard lock(mutex_);
+  return cycles_;
+}
+
+std::int64_t DdsPublisherSink::failed_writes() const {
+  const std::lock_guard lock(mutex_);
+  return failed_writes_;
+}
+
+std::int64_t DdsPublisherSink::dropped_cycles() const {
+  const std::lock_guard lock(mutex_);
+  return dropped_;
+}
+
+Status DdsPublisherSink::flush() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return (queued_.empty() && !busy_) || !thread_.joinable(); });
+  pending_failure_ = Status::ok();
+  if (failed_writes_ == 0 && dropped_ == 0) return Status::ok();
+  return Status::internal(instance_ + ": " + std::to_string(failed_writes_) + " samples could not be written and " +
+                          std::to_string(dropped_) + " cycles were dropped (publishing thread behind) in " +
+                          std::to_string(cycles_ + dropped_) + " cycles");
+}
+
+// On the publishing thread, under no lock.
+void DdsPublisherSink::count(const Status& s) {
   if (s) return;
+  const std::lock_guard lock(mutex_);
   ++failed_writes_;
-  if (first_failure) first_failure = Status(s.code(), instance_ + ": " + s.message());
+  if (pending_failure_) pending_failure_ = Status(s.code(), instance_ + ": " + s.message());
 }
 
 namespace {
@@ -119,41 +165,39 @@ const Pose2D& pose_of(const Pose2D& p) { return p; }
 const Pose2D& pose_of(const TimedPose& p) { return p.pose; }
 double offset_of(const Pose2D&) { return 0.0; }
 double offset_of(const TimedPose& p) { return p.t; }
-}  // namespace
 
-// A Path of `poses` (a global path, or a band whose pose i is stamped time + t_i) into `msg`,
-// backed by `store`.
+// A Path of `poses` (a global path, or a band whose pose i is stamped time + t_i) in `frame_id`
+// into `msg`, backed by `store`.
 template <class Poses>
-void DdsPublisherSink::fill_path(const Poses* poses, double time, std::vector<geometry_msgs_msg_dds__PoseStamped_>& store,
-                                 nav_msgs_msg_dds__Path_& msg) {
+void fill_path(const Poses& poses, double time, std::string& frame_id,
+               std::vector<geometry_msgs_msg_dds__PoseStamped_>& store, nav_msgs_msg_dds__Path_& msg) {
   msg.header_.stamp_ = dds::to_time(time);
-  msg.header_.frame_id_ = text(frame_id_);
+  msg.header_.frame_id_ = text(frame_id);
   store.clear();
-  if (poses != nullptr) {
-    for (const auto& p : *poses) {
-      geometry_msgs_msg_dds__PoseStamped_ pose{};
-      pose.header_.stamp_ = dds::to_time(time + offset_of(p));
-      pose.header_.frame_id_ = text(frame_id_);
-      pose.pose_ = dds::to_pose(pose_of(p));
-      store.push_back(pose);
-    }
+  for (const auto& p : poses) {
+    geometry_msgs_msg_dds__PoseStamped_ pose{};
+    pose.header_.stamp_ = dds::to_time(time + offset_of(p));
+    pose.header_.frame_id_ = text(frame_id);
+    pose.pose_ = dds::to_pose(pose_of(p));
+    store.push_back(pose);
   }
   msg.poses_._buffer = store.data();
   msg.poses_._length = msg.poses_._maximum = static_cast<std::uint32_t>(store.size());
   msg.poses_._release = false;
 }
+}  // namespace
 
-void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
+void DdsPublisherSink::fill_human_plans(const Frame& frame) {
   // A LINE_STRIP needs two points: shorter trajectories get no marker.
   std::size_t n = 0;
-  for (const HumanPrediction& h : cycle.human_trajectories) n += h.path.size() >= 2 ? 1 : 0;
+  for (const HumanPrediction& h : frame.human_bands) n += h.path.size() >= 2 ? 1 : 0;
   markers_.assign(n + 1, visualization_msgs_msg_dds__Marker_{});
   if (marker_points_.size() < n) marker_points_.resize(n);
   if (marker_colours_.size() < n) marker_colours_.resize(n);
   std::size_t next = 0;  // the next human trajectory to look at
   for (std::size_t m = 0; m <= n; ++m) {
     visualization_msgs_msg_dds__Marker_& marker = markers_[m];
-    marker.header_.stamp_ = dds::to_time(cycle.time);
+    marker.header_.stamp_ = dds::to_time(frame.time);
     marker.header_.frame_id_ = text(frame_id_);
     marker.ns_ = text(ns_);
     marker.texture_resource_ = marker.text_ = marker.mesh_resource_ = text(empty_);
@@ -163,8 +207,8 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
       marker.action_ = kDeleteAll;
       continue;
     }
-    while (cycle.human_trajectories[next].path.size() < 2) ++next;
-    const HumanPrediction& human = cycle.human_trajectories[next++];
+    while (frame.human_bands[next].path.size() < 2) ++next;
+    const HumanPrediction& human = frame.human_bands[next++];
     std::vector<geometry_msgs_msg_dds__Point_>& points = marker_points_[m - 1];
     std::vector<std_msgs_msg_dds__ColorRGBA_>& colours = marker_colours_[m - 1];
     points.clear();
@@ -186,66 +230,173 @@ void DdsPublisherSink::fill_human_plans(const CycleOutput& cycle) {
 }
 
 Status DdsPublisherSink::consume(const CycleOutput& cycle) {
-  if (!participant_.is_open()) return {StatusCode::kFailedPrecondition, instance_ + ": consume before configure"};
-  Status first_failure;
-  if (cmd_vel_.is_open()) count(cmd_vel_.write(dds::to_twist(cycle.command)), first_failure);
-  if (local_plan_.is_open()) {
-    nav_msgs_msg_dds__Path_ msg{};
-    fill_path(cycle.robot_trajectory, cycle.time, local_poses_, msg);
-    count(local_plan_.write(msg), first_failure);
+  if (!thread_.joinable()) return {StatusCode::kFailedPrecondition, instance_ + ": consume before configure"};
+  std::unique_ptr<Frame> frame;
+  Status failure;
+  {
+    const std::lock_guard lock(mutex_);
+    failure = std::move(pending_failure_);
+    pending_failure_ = Status::ok();
+    if (queued_.size() >= queue_limit_) {
+      ++dropped_;
+      const Status dropped(StatusCode::kDeadlineExceeded,
+                           instance_ + ": publishing thread " + std::to_string(queued_.size()) +
+                               " cycles behind, cycle dropped (" + std::to_string(dropped_) + " so far)");
+      return failure ? dropped : failure;
+    }
+    if (!spare_.empty()) {
+      frame = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  if (!frame) frame = std::make_unique<Frame>();  // warm-up: at most queue + 2 frames exist
+  Frame& f = *frame;
+  // The stamp; the band's poses are stamped this + their time along the band.
+  f.time = wall_stamps_ ? std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()
+                        : cycle.time;
+  f.command = cycle.command;
+  if (cycle.robot_trajectory != nullptr) {
+    f.band.assign(cycle.robot_trajectory->begin(), cycle.robot_trajectory->end());
+  } else {
+    f.band.clear();
   }
   // The global path when it changed (as Nav2's planner publishes /plan): it is re-planned every
-  // few seconds, and a 300-pose path is most of what publishing costs (docs/results/live.md).
-  // Transient local, so a viewer that starts later gets the current one.
+  // few seconds, and a 300-pose path is the largest message of a cycle. Transient local, so a
+  // viewer that starts later gets the current one.
   const bool has_global = cycle.global_path != nullptr && !cycle.global_path->empty();
-  const bool global_changed = !global_sent_ || has_global != !last_global_.empty() ||
-                              (has_global && !std::equal(cycle.global_path->begin(), cycle.global_path->end(),
-                                                         last_global_.begin(), last_global_.end(),
-                                                         [](const Pose2D& a, const Pose2D& b) {
-                                                           return a.x == b.x && a.y == b.y && a.theta == b.theta;
-                                                         }));
-  if (global_plan_.is_open() && global_changed) {
-    nav_msgs_msg_dds__Path_ msg{};
-    fill_path(cycle.global_path, cycle.time, global_poses_, msg);
-    count(global_plan_.write(msg), first_failure);
+  f.global_changed = global_plan_.is_open() &&
+                     (!global_sent_ || has_global != !last_global_.empty() ||
+                      (has_global && !std::equal(cycle.global_path->begin(), cycle.global_path->end(),
+                                                 last_global_.begin(), last_global_.end(),
+                                                 [](const Pose2D& a, const Pose2D& b) {
+                                                   return a.x == b.x && a.y == b.y && a.theta == b.theta;
+                                                 })));
+  if (f.global_changed) {
     if (has_global) {
       last_global_.assign(cycle.global_path->begin(), cycle.global_path->end());
     } else {
       last_global_.clear();
     }
+    f.global = last_global_;
     global_sent_ = true;
   }
   if (human_plans_.is_open()) {
-    fill_human_plans(cycle);
+    f.human_bands.resize(cycle.human_trajectories.size());
+    for (std::size_t i = 0; i < cycle.human_trajectories.size(); ++i) {
+      f.human_bands[i].human_id = cycle.human_trajectories[i].human_id;
+      f.human_bands[i].path.assign(cycle.human_trajectories[i].path.begin(), cycle.human_trajectories[i].path.end());
+    }
+  }
+  if (status_.is_open()) {
+    f.mode = to_string(cycle.mode);
+    f.status = to_string(cycle.status.code());
+    f.message.assign(cycle.status ? cycle.mode_reason : std::string_view(cycle.status.message()));
+    // What the sources and the base reported (ABI 1.3): stale humans, refused samples, a watchdog stop.
+    if (!cycle.sources.empty()) f.message.append(" | sources: ").append(cycle.sources);
+    if (!cycle.driver.empty()) f.message.append(" | driver: ").append(cycle.driver);
+    f.banded.assign(cycle.banded_humans.begin(), cycle.banded_humans.end());
+    f.solver_iterations = cycle.solver_iterations;
+    f.cycle_time_ms = cycle.solve_time_ms;  // the cycle before the sinks
+    f.overruns = cycle.overruns;
+  }
+  f.grid_count = 0;
+  if (!costmap_prefix_.empty()) copy_costmaps(cycle, f);
+  {
+    const std::lock_guard lock(mutex_);
+    queued_.push_back(std::move(frame));
+  }
+  wake_.notify_one();
+  return failure;
+}
+
+// The costmaps that are due into `frame`, each copied (a cell copy is what the cycle pays; the
+// translation and serialisation run on the publishing thread).
+void DdsPublisherSink::copy_costmaps(const CycleOutput& cycle, Frame& frame) {
+  for (const CostmapSnapshot& snapshot : cycle.costmaps) {
+    if (snapshot.costmap == nullptr) continue;
+    CostmapTopic* topic = nullptr;
+    for (auto& t : costmap_topics_)
+      if (t->name == snapshot.name) topic = t.get();
+    if (topic == nullptr) {  // first sight of this costmap: its writer (warm path, once)
+      costmap_topics_.push_back(std::make_unique<CostmapTopic>());
+      topic = costmap_topics_.back().get();
+      topic->name = std::string(snapshot.name);
+      if (Status s = topic->writer.open(participant_, costmap_prefix_ + topic->name, latched_); !s) {
+        topic->open_failed = true;
+        const std::lock_guard lock(mutex_);
+        ++failed_writes_;
+        if (pending_failure_) {
+          pending_failure_ = Status(s.code(), instance_ + ": costmap topic '" + costmap_prefix_ + topic->name +
+                                                  "': " + s.message());
+        }
+      }
+    }
+    if (topic->open_failed || snapshot.version == topic->version) continue;
+    if (topic->version != 0 && cycle.time - topic->published_at < costmap_period_s_) continue;
+    if (frame.grids.size() <= frame.grid_count) frame.grids.resize(frame.grid_count + 1);
+    Grid& grid = frame.grids[frame.grid_count++];
+    grid.topic = topic;
+    grid.geometry = snapshot.costmap->geometry();
+    grid.cells.assign(snapshot.costmap->cells().begin(), snapshot.costmap->cells().end());
+    topic->version = snapshot.version;
+    topic->published_at = cycle.time;
+  }
+}
+
+void DdsPublisherSink::run_thread() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return stop_ || !queued_.empty(); });
+    if (queued_.empty()) return;  // stopped, everything written
+    std::unique_ptr<Frame> frame = std::move(queued_.front());
+    queued_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    publish(*frame);
+    lock.lock();
+    ++cycles_;
+    spare_.push_back(std::move(frame));
+    busy_ = false;
+    if (queued_.empty()) idle_.notify_all();
+  }
+}
+
+// On the publishing thread: one frame's samples, in the order of the topic table.
+void DdsPublisherSink::publish(const Frame& f) {
+  if (cmd_vel_.is_open()) count(cmd_vel_.write(dds::to_twist(f.command)));
+  if (local_plan_.is_open()) {
+    nav_msgs_msg_dds__Path_ msg{};
+    fill_path(f.band, f.time, frame_id_, poses_, msg);
+    count(local_plan_.write(msg));
+  }
+  if (f.global_changed) {
+    nav_msgs_msg_dds__Path_ msg{};
+    fill_path(f.global, f.time, frame_id_, poses_, msg);
+    count(global_plan_.write(msg));
+  }
+  if (human_plans_.is_open()) {
+    fill_human_plans(f);
     visualization_msgs_msg_dds__MarkerArray_ msg{};
     msg.markers_._buffer = markers_.data();
     msg.markers_._length = msg.markers_._maximum = static_cast<std::uint32_t>(markers_.size());
-    count(human_plans_.write(msg), first_failure);
+    count(human_plans_.write(msg));
   }
   if (status_.is_open()) {
     hanav_msgs_msg_dds__PlannerStatus_ msg{};
-    msg.header_.stamp_ = dds::to_time(cycle.time);
+    msg.header_.stamp_ = dds::to_time(f.time);
     msg.header_.frame_id_ = text(frame_id_);
-    mode_text_ = to_string(cycle.mode);
-    status_text_ = to_string(cycle.status.code());
-    message_text_.assign(cycle.status ? cycle.mode_reason : std::string_view(cycle.status.message()));
-    // What the sources and the base reported (ABI 1.3): stale humans, refused samples, a watchdog stop.
-    if (!cycle.sources.empty()) message_text_.append(" | sources: ").append(cycle.sources);
-    if (!cycle.driver.empty()) message_text_.append(" | driver: ").append(cycle.driver);
-    msg.mode_ = text(mode_text_);
-    msg.status_ = text(status_text_);
-    msg.message_ = text(message_text_);
-    banded_.assign(cycle.banded_humans.begin(), cycle.banded_humans.end());
-    msg.banded_human_ids_._buffer = banded_.data();
-    msg.banded_human_ids_._length = msg.banded_human_ids_._maximum = static_cast<std::uint32_t>(banded_.size());
-    msg.solver_iterations_ = cycle.solver_iterations;
-    msg.cycle_time_ms_ = cycle.solve_time_ms;  // the cycle before the sinks
-    msg.overruns_ = cycle.overruns;
-    count(status_.write(msg), first_failure);
+    // The serialiser only reads the strings; the frame is this thread's until it is returned.
+    msg.mode_ = const_cast<char*>(f.mode.c_str());
+    msg.status_ = const_cast<char*>(f.status.c_str());
+    msg.message_ = const_cast<char*>(f.message.c_str());
+    msg.banded_human_ids_._buffer = const_cast<std::int32_t*>(f.banded.data());
+    msg.banded_human_ids_._length = msg.banded_human_ids_._maximum = static_cast<std::uint32_t>(f.banded.size());
+    msg.solver_iterations_ = f.solver_iterations;
+    msg.cycle_time_ms_ = f.cycle_time_ms;
+    msg.overruns_ = f.overruns;
+    count(status_.write(msg));
   }
-  if (!costmap_prefix_.empty()) publish_costmaps(cycle, first_failure);
-  ++cycles_;
-  return first_failure;
+  for (std::size_t i = 0; i < f.grid_count; ++i) publish_grid(f, f.grids[i]);
 }
 
 namespace {
@@ -261,41 +412,20 @@ std::int8_t occupancy_of(std::uint8_t cost) {
 }
 }  // namespace
 
-void DdsPublisherSink::publish_costmaps(const CycleOutput& cycle, Status& first_failure) {
-  for (const CostmapSnapshot& snapshot : cycle.costmaps) {
-    if (snapshot.costmap == nullptr) continue;
-    CostmapTopic* topic = nullptr;
-    for (auto& t : costmap_topics_)
-      if (t->name == snapshot.name) topic = t.get();
-    if (topic == nullptr) {  // first sight of this costmap: its writer (warm path, once)
-      costmap_topics_.push_back(std::make_unique<CostmapTopic>());
-      topic = costmap_topics_.back().get();
-      topic->name = std::string(snapshot.name);
-      if (Status s = topic->writer.open(participant_, costmap_prefix_ + topic->name, latched_); !s) {
-        topic->open_failed = true;
-        count(Status(s.code(), "costmap topic '" + costmap_prefix_ + topic->name + "': " + s.message()), first_failure);
-      }
-    }
-    if (topic->open_failed || snapshot.version == topic->version) continue;
-    if (topic->version != 0 && cycle.time - topic->published_at < costmap_period_s_) continue;
-    const Costmap& map = *snapshot.costmap;
-    const std::vector<std::uint8_t>& cells = map.cells();
-    grid_.resize(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) grid_[i] = occupancy_of(cells[i]);
-    nav_msgs_msg_dds__OccupancyGrid_ msg{};
-    msg.header_.stamp_ = dds::to_time(cycle.time);
-    msg.header_.frame_id_ = text(frame_id_);
-    msg.info_.map_load_time_ = msg.header_.stamp_;
-    msg.info_.resolution_ = static_cast<float>(map.resolution());
-    msg.info_.width_ = map.size_x();
-    msg.info_.height_ = map.size_y();
-    msg.info_.origin_ = dds::to_pose({map.geometry().origin_x, map.geometry().origin_y, 0.0});
-    msg.data_._buffer = grid_.data();
-    msg.data_._length = msg.data_._maximum = static_cast<std::uint32_t>(grid_.size());
-    count(topic->writer.write(msg), first_failure);
-    topic->version = snapshot.version;
-    topic->published_at = cycle.time;
-  }
+void DdsPublisherSink::publish_grid(const Frame& frame, const Grid& grid) {
+  grid_.resize(grid.cells.size());
+  for (std::size_t i = 0; i < grid.cells.size(); ++i) grid_[i] = occupancy_of(grid.cells[i]);
+  nav_msgs_msg_dds__OccupancyGrid_ msg{};
+  msg.header_.stamp_ = dds::to_time(frame.time);
+  msg.header_.frame_id_ = text(frame_id_);
+  msg.info_.map_load_time_ = msg.header_.stamp_;
+  msg.info_.resolution_ = static_cast<float>(grid.geometry.resolution);
+  msg.info_.width_ = grid.geometry.size_x;
+  msg.info_.height_ = grid.geometry.size_y;
+  msg.info_.origin_ = dds::to_pose({grid.geometry.origin_x, grid.geometry.origin_y, 0.0});
+  msg.data_._buffer = grid_.data();
+  msg.data_._length = msg.data_._maximum = static_cast<std::uint32_t>(grid_.size());
+  count(grid.topic->writer.write(msg));
 }
 
 }  // namespace hanav::plugins

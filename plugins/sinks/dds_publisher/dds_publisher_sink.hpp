@@ -15,6 +15,8 @@
 //                         `colour_span_s`), as the paper's figures
 //   rt/hanav/status       hanav_msgs/PlannerStatus    mode, banded human ids, the cycle status and its
 //                         message (or the mode policy's reason), the cycle's time before the sinks
+// Stamps: the cycle's time (`stamps: cycle`, simulated time in `hanav run`) or this machine's wall
+// clock at consume (`stamps: wall`, what ROS 2 tools expect of a live robot; configs/pipelines/pepper.yaml).
 // Domain `domain` (ROS 2's default 0), configuration `config` (empty: hanav's loopback-only one,
 // configs/dds/loopback.xml).
 //
@@ -27,15 +29,25 @@
 // and, after " | sources: " / " | driver: ", what the sources and the base reported.
 // QoS: ROS 2's default profile (reliable, keep last `depth`, volatile) except the costmaps.
 //
-// `configure` may wait `wait_for_readers_s` for readers. `consume` writes the samples (a writer
-// never waits: a full history of unacknowledged samples refuses the sample) and never throws; its
-// buffers grow to the largest cycle and are reused. A failed write is counted and returned as the
-// status; `flush` reports the count of the run.
+// `configure` may wait `wait_for_readers_s` for readers. `consume` copies what the cycle publishes
+// (the band, a changed global path, the human bands, the status, a costmap that is due) into a
+// frame and hands it to the sink's publishing thread, which converts and writes the samples: the
+// control cycle pays for the copy, not for the serialisation (issue #11: publishing adds at most
+// 0.2 ms to a cycle). A writer never waits (a full history of unacknowledged samples refuses the
+// sample). `queue` frames may wait; when the thread is that far behind, the cycle is dropped and
+// counted (a due costmap or a changed global path is then sent with the next cycle). `consume` never
+// throws and returns the first failure the thread met since the last call; `flush` waits until
+// every frame is written and reports the failures of the run. Frames and message buffers grow to
+// the largest cycle and are reused.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hanav/dds/dds.hpp"
@@ -46,27 +58,56 @@ namespace hanav::plugins {
 
 class DdsPublisherSink final : public Sink {
  public:
+  DdsPublisherSink() = default;
+  DdsPublisherSink(const DdsPublisherSink&) = delete;
+  DdsPublisherSink& operator=(const DdsPublisherSink&) = delete;
+  ~DdsPublisherSink() override;
+
   static ParamSchema schema();
 
   Status configure(const Params& params, PluginHost& host) override;
   Status consume(const CycleOutput& cycle) override;
   Status flush() override;
 
-  [[nodiscard]] std::int64_t cycles_published() const { return cycles_; }
-  [[nodiscard]] std::int64_t failed_writes() const { return failed_writes_; }
+  [[nodiscard]] std::int64_t cycles_published() const;
+  [[nodiscard]] std::int64_t failed_writes() const;
+  [[nodiscard]] std::int64_t dropped_cycles() const;
 
  private:
-  template <class Poses>
-  void fill_path(const Poses* poses, double time, std::vector<geometry_msgs_msg_dds__PoseStamped_>& store,
-                 nav_msgs_msg_dds__Path_& msg);
-  void fill_human_plans(const CycleOutput& cycle);
-  void count(const Status& s, Status& first_failure);
-  void publish_costmaps(const CycleOutput& cycle, Status& first_failure);
+  // One cycle as the publishing thread writes it: copies, so the runner may change its data at once.
+  struct CostmapTopic;
+  struct Grid {
+    CostmapTopic* topic = nullptr;
+    GridGeometry geometry;
+    std::vector<std::uint8_t> cells;
+  };
+  struct Frame {
+    double time = 0.0;
+    Twist2D command;
+    TimedPath band;
+    bool global_changed = false;
+    Path global;
+    std::vector<HumanPrediction> human_bands;
+    std::string mode, status, message;
+    std::vector<std::int32_t> banded;
+    std::int32_t solver_iterations = 0;
+    double cycle_time_ms = 0.0;
+    std::int64_t overruns = 0;
+    std::vector<Grid> grids;  // the first `grid_count` are this cycle's
+    std::size_t grid_count = 0;
+  };
+
+  void copy_costmaps(const CycleOutput& cycle, Frame& frame);
+  void run_thread();
+  void publish(const Frame& frame);
+  void publish_grid(const Frame& frame, const Grid& grid);
+  void fill_human_plans(const Frame& frame);
+  void count(const Status& s);
 
   struct CostmapTopic {
     std::string name;  // the costmap node id
     dds::Writer<nav_msgs_msg_dds__OccupancyGrid_> writer;
-    std::uint64_t version = 0;  // last published
+    std::uint64_t version = 0;  // last handed to the thread
     double published_at = 0.0;
     bool open_failed = false;
   };
@@ -79,29 +120,45 @@ class DdsPublisherSink final : public Sink {
   dds::Writer<hanav_msgs_msg_dds__PlannerStatus_> status_;
 
   std::string frame_id_;
+  bool wall_stamps_ = false;  // `stamps: wall`
   std::string empty_;
   std::string ns_ = "human_plans";
   double colour_span_s_ = 5.0;
   double line_width_ = 0.05;
   std::string instance_;
-
-  // Reused message storage (the structs point into these).
-  std::vector<geometry_msgs_msg_dds__PoseStamped_> local_poses_, global_poses_;
-  std::vector<visualization_msgs_msg_dds__Marker_> markers_;
-  std::vector<std::vector<geometry_msgs_msg_dds__Point_>> marker_points_;
-  std::vector<std::vector<std_msgs_msg_dds__ColorRGBA_>> marker_colours_;
-  std::vector<std::int32_t> banded_;
-  std::string mode_text_, status_text_, message_text_;
   std::string costmap_prefix_;
   dds::QosProfile latched_;  // transient local, depth 1, reliability as `reliable`
   double costmap_period_s_ = 1.0;
-  std::vector<std::unique_ptr<CostmapTopic>> costmap_topics_;
-  std::vector<std::int8_t> grid_;
-  std::vector<Pose2D> last_global_;  // the global path last published
+
+  // The control thread's side: what was last handed over.
+  std::vector<Pose2D> last_global_;
   bool global_sent_ = false;
 
+  // The publishing thread's message storage (the idlc structs point into these).
+  std::vector<geometry_msgs_msg_dds__PoseStamped_> poses_;
+  std::vector<visualization_msgs_msg_dds__Marker_> markers_;
+  std::vector<std::vector<geometry_msgs_msg_dds__Point_>> marker_points_;
+  std::vector<std::vector<std_msgs_msg_dds__ColorRGBA_>> marker_colours_;
+  std::vector<std::int8_t> grid_;
+
+  // The control thread opens a costmap's writer before it queues the first frame that needs it;
+  // the entries never move (the publishing thread holds pointers) and only it writes on them.
+  std::vector<std::unique_ptr<CostmapTopic>> costmap_topics_;
+
+  // Shared with the publishing thread, under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;      // a frame queued, or stop
+  std::condition_variable idle_;      // the queue drained
+  std::deque<std::unique_ptr<Frame>> queued_;
+  std::vector<std::unique_ptr<Frame>> spare_;
+  std::size_t queue_limit_ = 8;
+  bool busy_ = false;  // the thread holds a frame
+  bool stop_ = false;
+  Status pending_failure_;  // the first failure since the last consume
   std::int64_t cycles_ = 0;
   std::int64_t failed_writes_ = 0;
+  std::int64_t dropped_ = 0;
+  std::thread thread_;  // last: joined before the writers close
 };
 
 }  // namespace hanav::plugins

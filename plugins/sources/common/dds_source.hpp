@@ -1,5 +1,6 @@
-// What the DDS source plugins (dds_goal, dds_humans) share: the connection parameters (domain,
-// configuration, topic, reliability, depth) and opening the participant and the reader from them.
+// What the DDS source plugins (dds_goal, dds_humans, dds_odometry) share, and the pepper driver
+// with them: the connection parameters (domain, configuration, topic, reliability, depth), opening
+// the participant and the reader from them, the stamp checks and the one-writer lock.
 #pragma once
 
 #include <chrono>

@@ -47,8 +47,9 @@ Status DdsGoalSource::poll(double /*now*/, WorldSnapshot& world) {
   rejected_ += refused;
   if (goal_) world.goal = goal_;
   if (refused > 0) {
-    return Status::invalid(instance_ + ": refused " + std::to_string(refused) + " goal sample(s), the last for " + why +
-                           " (frame_id must be '" + frame_id_ + "')");
+    return Status::invalid(instance_ + ": refused " + std::to_string(refused) + " goal sample(s) (" +
+                           std::to_string(rejected_) + " in all), the last for " + why + " (frame_id must be '" +
+                           frame_id_ + "')");
   }
   return Status::ok();
 }

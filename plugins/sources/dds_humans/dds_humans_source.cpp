@@ -105,7 +105,8 @@ Status DdsHumansSource::poll(double now, WorldSnapshot& world) {
   world.humans.clear();
   // Short fixed messages (no allocation each cycle while no tracker is there).
   const auto refusals = [&] {  // built only when something was refused (rare)
-    return "; left out " + std::to_string(refused) + " sample(s), the last for " + why;
+    return "; left out " + std::to_string(refused) + " sample(s) (" + std::to_string(rejected_messages_ + rejected_humans_) +
+           " in all), the last for " + why;
   };
   if (!received_) {
     if (refused > 0) return {StatusCode::kDeadlineExceeded, "no humans yet" + refusals()};
@@ -121,7 +122,7 @@ Status DdsHumansSource::poll(double now, WorldSnapshot& world) {
     world.humans.push_back(h);
   }
   if (refused > 0) {
-    return Status::invalid(instance_ + ": left out " + std::to_string(refused) + " sample(s), the last for " + why);
+    return Status::invalid(instance_ + ":" + refusals().substr(1));  // ": left out …"
   }
   return Status::ok();
 }

@@ -4,26 +4,23 @@
 // `poll` takes every sample waiting and keeps the last valid one. A sample is refused, and counted,
 // when its header's frame is not `frame_id`, its position is not finite, its orientation is not a
 // finite non-zero quaternion, or its velocity is not finite, faster than `max_speed` (planar) or
-// turning faster than `max_turn_rate`; a poll that refused samples returns kInvalidArgument naming
-// how many and why (the last), and the accepted ones are used. child_frame_id is not checked.
-// The pose is the odometry pose p (x, y, the quaternion's yaw; z, roll, pitch ignored) composed
-// with `origin_x`, `origin_y`, `origin_yaw`, the pose of the odometry frame in the planner's map
-// frame: origin ∘ p. The velocity is the message's twist as it is (linear.x, linear.y, angular.z):
-// ROS's Odometry twist is in child_frame_id, the body, and so is hanav's RobotState velocity. The
-// world's robot becomes that pose and velocity, stamped with the host time `now` of the poll that
-// received the sample. When no valid sample has arrived for `stale_after_s` (or none yet), the
-// world's robot is left as the caller gave it and `poll` returns kDeadlineExceeded ("stale
-// odometry (last 0.8 s ago)", "no odometry yet"): the planner must not take an old pose for the
-// current one. The age is `now` minus the `now` of the poll that received the sample: host time,
-// simulated in `hanav run`; a clock going back is stale too.
-// Stamps further ahead of this machine's clock than max_future_s or older than max_age_s are
-// refused (zero: unstamped, accepted); with two publishers the first heard is followed while it talks.
+// turning faster than `max_turn_rate`, when its stamp is further ahead of this machine's clock than
+// max_future_s or older than max_age_s (zero: unstamped, accepted), or when it comes from a second
+// publisher while the first one talks; a poll that refused samples returns kInvalidArgument naming
+// how many (this poll and in all) and why (the last), and the accepted ones are used. The pose and
+// the velocity: common/odometry.hpp (origin ∘ p; the twist as it is, body frame). The world's
+// robot becomes them, stamped with the host time `now` of the poll that received the sample. When
+// no valid sample has arrived for `stale_after_s` (or none yet), the world's robot is left as the
+// caller gave it and `poll` returns kDeadlineExceeded ("stale odometry (last 0.8 s ago)", "no
+// odometry yet"): the planner must not take an old pose for the current one. The age is `now`
+// minus the `now` of the poll that received the sample: host time, simulated in `hanav run`; a
+// clock going back is stale too.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "common/dds_source.hpp"
+#include "common/odometry.hpp"
 #include "hanav/dds/dds.hpp"
 #include "hanav/params.hpp"
 #include "hanav/source.hpp"
@@ -41,21 +38,11 @@ class DdsOdometrySource final : public Source {
   [[nodiscard]] std::int64_t rejected() const { return rejected_; }
 
  private:
-  // Why `msg` is refused, or nullptr when it is valid (then its state in the map frame is in `out`).
-  const char* check(const nav_msgs_msg_dds__Odometry_& msg, RobotState& out) const;
-
   dds::Participant participant_;
   dds::Reader<nav_msgs_msg_dds__Odometry_> reader_;
-  sources::StampCheck stamps_;
-  sources::WriterLock writers_;
-  std::string frame_id_;
+  sources::OdometryFilter filter_;
   std::string instance_;
-  Pose2D origin_;
-  double origin_cos_ = 1.0;
-  double origin_sin_ = 0.0;
   double stale_after_s_ = 0.5;
-  double max_speed_ = 5.0;
-  double max_turn_rate_ = 10.0;
   RobotState latest_;  // map-frame pose, body-frame velocity, stamp = received_at_
   double received_at_ = 0.0;
   bool received_ = false;

@@ -1,5 +1,5 @@
-// Base kinematics shared by the drivers (sim_base, pepper) and tools/fake_pepper: the exact pose
-// reached under a constant body twist, and limiting a command to a base's velocity and
+// Base kinematics shared by the drivers (sim_base, pepper) and tools/fake_pepper: finite checks,
+// the exact pose reached under a constant body twist, and limiting a command to a base's velocity and
 // acceleration limits. One definition, so that the simulated base, the Pepper driver's clamps and
 // the fake Pepper agree.
 //
@@ -16,6 +16,10 @@
 #include "hanav/types.hpp"
 
 namespace hanav::sdk {
+
+// True when every component is finite (a NaN or infinite command or pose is refused, not used).
+inline bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+inline bool finite(const Twist2D& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega); }
 
 // sin(h) / h, accurate near 0 (Taylor series: 1 - h^2/6 + h^4/120, error below 1e-20 for |h| < 1e-4).
 inline double sinc(double h) {

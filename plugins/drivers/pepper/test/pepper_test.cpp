@@ -2,10 +2,12 @@
 // their accelerations); the watchdog sends zero when commands stop; stale odometry gives zero and
 // kDeadlineExceeded; non-zero commands while odometry stands still are reported as a suspected
 // safety-reflex stop; odometry becomes a map pose through the configured origin, bad samples are
-// refused and counted. Loopback only, domains 116-117 (tests/README.md).
+// refused and counted (also a stamp from the future and a second base on the topic) and the next
+// command says so. Loopback only, domains 116-117 and 125 (tests/README.md).
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -56,6 +58,8 @@ class FakeBase {
     frame_ = frame;
   }
   void pause(bool paused) { publishing_ = !paused; }
+  // Header stamps this far ahead of the wall clock (NaN: unstamped, as by default).
+  void stamp_ahead(double s) { stamp_ahead_ = s; }
   // The last command received within 5 s, or NaN.
   Twist2D last_command() {
     Twist2D out{std::nan(""), std::nan(""), std::nan("")};
@@ -80,6 +84,10 @@ class FakeBase {
     msg.child_frame_id_ = const_cast<char*>("base_link");
     msg.pose_.pose_ = hd::to_pose(pose_);
     msg.twist_.twist_ = hd::to_twist(velocity_);
+    if (const double ahead = stamp_ahead_; std::isfinite(ahead)) {
+      msg.header_.stamp_ =
+          hd::to_time(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() + ahead);
+    }
     (void)odom_.write(msg);
   }
 
@@ -91,6 +99,7 @@ class FakeBase {
   Twist2D velocity_;
   const char* frame_ = "odom";
   std::atomic<bool> publishing_{true};
+  std::atomic<double> stamp_ahead_{std::numeric_limits<double>::quiet_NaN()};
   std::atomic<bool> quit_{false};
   std::thread thread_;
 };
@@ -170,6 +179,44 @@ TEST(Pepper, OdometryInAnotherFrameOrNaNIsRefusedAndCounted) {
   EXPECT_EQ(s.code(), StatusCode::kDeadlineExceeded) << s.message();
   EXPECT_NE(s.message().find("odometry stale"), std::string::npos) << s.message();
   EXPECT_EQ(base.last_command().vx, 0.0);
+}
+
+TEST(Pepper, AStampFromTheFutureAndASecondBaseAreRefusedAndTheNextCommandSaysSo) {
+  FakeBase base(125);
+  hanav::testing::FakeHost host;
+  PepperDriver driver;
+  ASSERT_TRUE(driver.configure(params({{"domain", std::int64_t{125}}}), host));
+  ASSERT_TRUE(base.matched());
+  base.set(2.0, 0.5, 0.0, {});
+  base.stamp_ahead(0.0);  // stamped now: fine
+  hanav::RobotState state;
+  ASSERT_TRUE(state_within_5s(driver, state));
+  // Zero commands: a standing robot told to stand is healthy (no reflex suspicion in the way).
+  EXPECT_TRUE(driver.send({}, 0.0));
+  EXPECT_EQ(driver.rejected_odometry(), 0);
+
+  base.stamp_ahead(60.0);  // a minute ahead (max_future_s 0.5)
+  hanav::Status s;
+  ASSERT_TRUE(hanav::testing::within_5s([&] {
+    s = driver.send({}, 0.0);
+    return s.code() == StatusCode::kInvalidArgument;
+  })) << s.message();
+  EXPECT_NE(s.message().find("refused"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("future"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("in all)"), std::string::npos) << s.message();
+  base.stamp_ahead(0.0);
+
+  {
+    FakeBase second(125);  // another base publishing on the same topic, elsewhere
+    second.set(9.0, 9.0, 0.0, {});
+    ASSERT_TRUE(second.matched());
+    ASSERT_TRUE(hanav::testing::within_5s([&] {
+      s = driver.send({}, 0.0);
+      return s.code() == StatusCode::kInvalidArgument && s.message().find("second publisher") != std::string::npos;
+    })) << s.message();
+    ASSERT_TRUE(driver.read_state(state));
+    EXPECT_NEAR(state.pose.x, 2.0, 1e-9) << "the first base is followed while it talks";
+  }
 }
 
 TEST(Pepper, TheWatchdogSendsZeroWhenCommandsStop) {

@@ -2,10 +2,13 @@
 // participant (ROS 2 type names and default QoS; the command on rt/hanav/cmd_vel, not the base's
 // rt/cmd_vel); empty topic names turn topics off; bad parameters and consume-before-configure are
 // refused; costmaps are published when they change, at most once per costmap_period_s, with Nav2's
-// cost translation, and a late reader gets the last one (transient local). Loopback only, domains
-// 105-107 and 122 (tests/README.md).
+// cost translation, and a late reader gets the last one (transient local); the publishing thread
+// writes a copy taken at consume, in cycle order, and flush waits for it; `stamps: wall` stamps
+// with this machine's clock. Loopback only, domains
+// 105-107, 122 and 126 (tests/README.md).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -81,9 +84,16 @@ TEST(DdsPublisher, EveryTopicCarriesTheCycle) {
 
   Cycle c;
   ASSERT_TRUE(sink.consume(c.out));
+  // The publishing thread writes a copy: the runner may reuse its buffers as soon as consume returns.
+  c.band[1].pose.x = 99.0;
+  c.global[2].y = 99.0;
+  c.humans[0].path[2].pose.x = 99.0;
+  c.out.command.vx = 9.0;
+  c.out.mode_reason = "changed after consume";
+  EXPECT_TRUE(sink.flush()) << "flush waits until the frame is written";
   EXPECT_EQ(sink.cycles_published(), 1);
   EXPECT_EQ(sink.failed_writes(), 0);
-  EXPECT_TRUE(sink.flush());
+  EXPECT_EQ(sink.dropped_cycles(), 0);
 
   ASSERT_TRUE(take_within_5s(cmd, [&](const geometry_msgs_msg_dds__Twist_& t) {
     EXPECT_EQ(t.linear_.x_, 0.4);
@@ -168,6 +178,21 @@ TEST(DdsPublisher, AFailedCycleSaysWhyAndEmptyTopicsAreOff) {
     EXPECT_STREQ(s.message_, "no path from start to goal");
   }));
   ASSERT_TRUE(take_within_5s(global, [&](const nav_msgs_msg_dds__Path_& p) { EXPECT_EQ(p.poses_._length, 0u); }));
+
+  // Cycles in a burst leave in their order; flush returns when the last is written.
+  c.out.status = hanav::Status::ok();
+  for (int i = 1; i <= 8; ++i) {
+    c.out.time = 20.0 + i;
+    ASSERT_TRUE(sink.consume(c.out));
+  }
+  ASSERT_TRUE(sink.flush());
+  EXPECT_EQ(sink.cycles_published(), 9);
+  std::vector<std::int32_t> seconds;
+  ASSERT_TRUE(hanav::testing::within_5s([&] {
+    status.take_all([&](const hanav_msgs_msg_dds__PlannerStatus_& s) { seconds.push_back(s.header_.stamp_.sec_); });
+    return seconds.size() >= 8;
+  }));
+  EXPECT_EQ(seconds, (std::vector<std::int32_t>{21, 22, 23, 24, 25, 26, 27, 28}));
 }
 
 TEST(DdsPublisher, CostmapsArePublishedOnChangeAndKeptForLateReaders) {
@@ -224,6 +249,30 @@ TEST(DdsPublisher, CostmapsArePublishedOnChangeAndKeptForLateReaders) {
   ASSERT_TRUE(take_within_5s(grid, [&](const nav_msgs_msg_dds__OccupancyGrid_& m) { EXPECT_EQ(m.data_._buffer[0], 100); }));
 }
 
+TEST(DdsPublisher, WallStampsAreThisMachinesClock) {
+  hanav::testing::FakeHost host;
+  DdsPublisherSink sink;
+  ASSERT_TRUE(sink.configure(params({{"domain", std::int64_t{126}}, {"stamps", std::string("wall")}}), host));
+  hd::Participant viewer;
+  ASSERT_TRUE(viewer.open(126));
+  hd::Reader<nav_msgs_msg_dds__Path_> local;
+  ASSERT_TRUE(local.open(viewer, "rt/hanav/local_plan"));
+  ASSERT_TRUE(matched_within_5s(local));
+  const auto wall = [] { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); };
+  Cycle c;  // cycle time 12.25 s: not what is stamped
+  const double before = wall();
+  ASSERT_TRUE(sink.consume(c.out));
+  ASSERT_TRUE(sink.flush());
+  const double after = wall();
+  ASSERT_TRUE(take_within_5s(local, [&](const nav_msgs_msg_dds__Path_& p) {
+    const auto seconds = [](const builtin_interfaces_msg_dds__Time_& t) { return t.sec_ + 1e-9 * t.nanosec_; };
+    EXPECT_GE(seconds(p.header_.stamp_), before - 1e-3);
+    EXPECT_LE(seconds(p.header_.stamp_), after + 1e-3);
+    ASSERT_EQ(p.poses_._length, 3u);
+    EXPECT_NEAR(seconds(p.poses_._buffer[2].header_.stamp_) - seconds(p.header_.stamp_), 1.0, 1e-6) << "+ t along the band";
+  }));
+}
+
 TEST(DdsPublisher, BadParametersAndConsumeBeforeConfigureAreRefused) {
   hanav::testing::FakeHost host;
   DdsPublisherSink unconfigured;
@@ -234,6 +283,11 @@ TEST(DdsPublisher, BadParametersAndConsumeBeforeConfigureAreRefused) {
   const hanav::Status s = bad_domain.configure(params({{"domain", std::int64_t{231}}}), host);
   EXPECT_EQ(s.code(), hanav::StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("domain"), std::string::npos) << s.message();
+
+  DdsPublisherSink bad_stamps;
+  const hanav::Status st = bad_stamps.configure(params({{"domain", std::int64_t{107}}, {"stamps", std::string("gps")}}), host);
+  EXPECT_EQ(st.code(), hanav::StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("stamps"), std::string::npos) << st.message();
 
   DdsPublisherSink bad_topic;
   const hanav::Status t = bad_topic.configure(params({{"domain", std::int64_t{107}}, {"status_topic", std::string("rt/bad name*")}}), host);

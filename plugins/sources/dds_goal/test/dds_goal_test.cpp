@@ -1,14 +1,17 @@
 // `dds_goal`: a PoseStamped on rt/goal_pose becomes the world's goal (yaw from the quaternion) and
 // stays until the next; goals in another frame, with a NaN position or a zero quaternion are
-// refused and counted, the goal staying the last valid one; before any goal the world's is kept.
-// Loopback only, domains 111-112 (tests/README.md).
+// refused and counted, the goal staying the last valid one; before any goal the world's is kept;
+// goals stamped in the future or the far past are refused, stamped now or unstamped (zero) used.
+// Loopback only, domains 111-112 and 124 (tests/README.md).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "dds_goal_source.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -66,9 +69,53 @@ TEST(DdsGoal, AGoalPoseBecomesTheGoalAndBadOnesAreRefused) {
   }));
   EXPECT_EQ(last.code(), hanav::StatusCode::kInvalidArgument);
   EXPECT_NE(last.message().find("refused"), std::string::npos) << last.message();
+  EXPECT_NE(last.message().find("(3 in all)"), std::string::npos) << last.message();
   EXPECT_EQ(world.goal->x, 4.0) << "the last valid goal holds";
   EXPECT_EQ(source.accepted(), 1);
   EXPECT_TRUE(source.poll(10.0, world)) << "a goal does not go stale";
+  EXPECT_EQ(world.goal->x, 4.0);
+}
+
+TEST(DdsGoal, GoalsStampedInTheFutureOrFarPastAreRefused) {
+  hanav::testing::FakeHost host;
+  DdsGoalSource source;
+  ASSERT_TRUE(source.configure(
+      hanav::testing::params_from_schema(DdsGoalSource::schema(), {{"domain", std::int64_t{124}}, {"max_age_s", 30.0}}), host));
+  hd::Participant rviz;
+  ASSERT_TRUE(rviz.open(124));
+  hd::Writer<geometry_msgs_msg_dds__PoseStamped_> writer;
+  ASSERT_TRUE(writer.open(rviz, "rt/goal_pose"));
+  ASSERT_TRUE(hanav::testing::within_5s([&] { return writer.matched_readers() > 0; }));
+  const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  char map[] = "map";
+  const auto stamped = [&](double x, double stamp) {
+    auto g = goal(map, x, 0.0, 0.0);
+    g.header_.stamp_ = hd::to_time(stamp);
+    return g;
+  };
+  hanav::WorldSnapshot world;
+  std::string why;
+  const auto poll_until = [&](auto done) {
+    return hanav::testing::within_5s([&] {
+      const hanav::Status s = source.poll(0.0, world);
+      if (!s) why = s.message();  // the poll that refused
+      return done();
+    });
+  };
+  ASSERT_TRUE(writer.write(stamped(1.0, now + 60.0)));  // a minute ahead (max_future_s 0.5)
+  ASSERT_TRUE(poll_until([&] { return source.rejected() == 1; }));
+  EXPECT_NE(why.find("future"), std::string::npos) << why;
+  EXPECT_FALSE(world.goal) << "a refused goal is not used";
+  ASSERT_TRUE(writer.write(stamped(2.0, now - 60.0)));  // a minute old (max_age_s 30)
+  ASSERT_TRUE(poll_until([&] { return source.rejected() == 2; }));
+  EXPECT_NE(why.find("far past"), std::string::npos) << why;
+  EXPECT_FALSE(world.goal);
+  ASSERT_TRUE(writer.write(stamped(3.0, now - 20.0)));  // within max_age_s
+  ASSERT_TRUE(poll_until([&] { return source.accepted() == 1; }));
+  ASSERT_TRUE(world.goal);
+  EXPECT_EQ(world.goal->x, 3.0);
+  ASSERT_TRUE(writer.write(stamped(4.0, 0.0)));  // unstamped, as a script may send it
+  ASSERT_TRUE(poll_until([&] { return source.accepted() == 2; }));
   EXPECT_EQ(world.goal->x, 4.0);
 }
 

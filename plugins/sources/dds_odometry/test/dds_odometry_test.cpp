@@ -2,16 +2,19 @@
 // frame's origin in the map frame, the body-frame twist copied as it is, stamped with the host time
 // of the poll that received it; samples in another frame, with a NaN position, a zero quaternion, a
 // NaN or too fast velocity are refused and counted, the previous state holding; no valid sample for
-// stale_after_s (or none yet) leaves the caller's robot and gives kDeadlineExceeded.
-// Loopback only, domains 118-119 (tests/README.md).
+// stale_after_s (or none yet) leaves the caller's robot and gives kDeadlineExceeded; stamps from the
+// future or the far past and a second publisher are refused, and a silent first one is replaced.
+// Loopback only, domains 118-119 and 123 (tests/README.md).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
 
 #include "dds_odometry_source.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -116,7 +119,8 @@ TEST(DdsOdometry, OdometryBecomesTheRobotInTheMapFrameAndBadSamplesAreRefused) {
   }));
   EXPECT_EQ(last.code(), hanav::StatusCode::kInvalidArgument);
   EXPECT_EQ(last.message().rfind("test.instance: refused ", 0), 0u) << last.message();
-  EXPECT_NE(last.message().find("max_speed"), std::string::npos) << last.message();
+  EXPECT_NE(last.message().find("a speed above the limit"), std::string::npos) << last.message();
+  EXPECT_NE(last.message().find("(7 in all)"), std::string::npos) << "the run's count: " << last.message();
   EXPECT_EQ(source.accepted(), 1);
   EXPECT_NEAR(world.robot.pose.x, 1.0, 1e-12) << "the last valid state, not a refused one";
   EXPECT_NEAR(world.robot.pose.y, 3.0, 1e-12);
@@ -170,6 +174,66 @@ TEST(DdsOdometry, OdometryBecomesTheRobotInTheMapFrameAndBadSamplesAreRefused) {
   EXPECT_NEAR(std::sin(world.robot.pose.theta), std::sin(1.5 * kPi), 1e-12);
   EXPECT_GT(world.robot.pose.theta, -kPi);
   EXPECT_LE(world.robot.pose.theta, kPi) << "normalised";
+}
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+nav_msgs_msg_dds__Odometry_ stamped(char* frame, double x, double stamp) {
+  nav_msgs_msg_dds__Odometry_ o = odometry(frame, x, 0.0, 0.0, 0.0, 0.0, 0.0);
+  o.header_.stamp_ = hd::to_time(stamp);
+  return o;
+}
+
+TEST(DdsOdometry, StampsFromTheFutureOrFarPastAndASecondPublisherAreRefused) {
+  hanav::testing::FakeHost host;
+  DdsOdometrySource source;
+  ASSERT_TRUE(source.configure(hanav::testing::params_from_schema(DdsOdometrySource::schema(), {{"domain", std::int64_t{123}}}),
+                               host));
+  hd::Participant base, other;
+  ASSERT_TRUE(base.open(123));
+  ASSERT_TRUE(other.open(123));
+  hd::Writer<nav_msgs_msg_dds__Odometry_> first, second;
+  ASSERT_TRUE(first.open(base, "rt/odom"));
+  ASSERT_TRUE(second.open(other, "rt/odom"));
+  ASSERT_TRUE(hanav::testing::within_5s([&] { return first.matched_readers() > 0 && second.matched_readers() > 0; }));
+  hanav::WorldSnapshot world;
+  hanav::Status status;
+  const auto poll_until = [&](double now, auto done) {
+    return hanav::testing::within_5s([&] {
+      world.robot = callers_robot();
+      status = source.poll(now, world);  // the last poll is the one that took the sample
+      return done();
+    });
+  };
+  char odom[] = "odom";
+  // A minute ahead of this clock, an hour behind it (max_future_s 0.5, max_age_s 10): refused.
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now() + 60.0)));
+  ASSERT_TRUE(poll_until(1.0, [&] { return source.rejected() == 1; }));
+  EXPECT_NE(status.message().find("future"), std::string::npos) << status.message();
+  expect_callers_robot(world.robot);
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now() - 3600.0)));
+  ASSERT_TRUE(poll_until(1.0, [&] { return source.rejected() == 2; }));
+  EXPECT_NE(status.message().find("far past"), std::string::npos) << status.message();
+  expect_callers_robot(world.robot);
+  // Stamped now: used; a zero stamp (unstamped) too.
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now())));
+  ASSERT_TRUE(poll_until(1.0, [&] { return source.accepted() == 1; }));
+  EXPECT_EQ(world.robot.pose.x, 1.0);
+  ASSERT_TRUE(first.write(stamped(odom, 1.5, 0.0)));
+  ASSERT_TRUE(poll_until(1.1, [&] { return source.accepted() == 2; }));
+  EXPECT_EQ(world.robot.pose.x, 1.5);
+  // A second base on the topic while the first talks: refused, the first one's pose holds.
+  ASSERT_TRUE(second.write(stamped(odom, 9.0, wall_now())));
+  ASSERT_TRUE(poll_until(1.2, [&] { return source.rejected() == 3; }));
+  EXPECT_NE(status.message().find("second publisher"), std::string::npos) << status.message();
+  EXPECT_EQ(world.robot.pose.x, 1.5);
+  // The first silent for longer than stale_after_s (0.5 s): the second is followed.
+  ASSERT_TRUE(second.write(stamped(odom, 9.0, wall_now())));
+  ASSERT_TRUE(poll_until(2.0, [&] { return source.accepted() == 3; }));
+  EXPECT_EQ(world.robot.pose.x, 9.0);
+  EXPECT_EQ(world.robot.stamp, 2.0);
 }
 
 TEST(DdsOdometry, BadParametersAndPollBeforeConfigure) {

@@ -146,6 +146,30 @@ class Reader {
   }
   template <class F>
   int take(F&& f, int max_samples = kMaxBatch) {
+    int taken = 0;
+    return take_batch(f, max_samples, taken);
+  }
+  // Takes every sample waiting, oldest first (take() hands out at most kMaxBatch at a time; a batch
+  // of only invalid samples - a writer's dispose or unregister - does not end it).
+  template <class F>
+  void take_all(F&& f) {
+    int taken = 0;
+    while (take_batch(f, kMaxBatch, taken) >= 0 && taken >= kMaxBatch) {
+    }
+  }
+  // Writers matched now; negative on error.
+  [[nodiscard]] int matched_writers() const {
+    dds_subscription_matched_status_t status{};
+    return dds_get_subscription_matched_status(reader_.handle(), &status) < 0 ? -1
+                                                                                : static_cast<int>(status.current_count);
+  }
+  [[nodiscard]] bool is_open() const { return reader_.is_open(); }
+
+ private:
+  // take(), also saying in `taken` how many samples, valid or not, were taken.
+  template <class F>
+  int take_batch(F& f, int max_samples, int& taken_out) {
+    taken_out = 0;
     if (!reader_.is_open()) return DDS_RETCODE_PRECONDITION_NOT_MET;
     void* samples[kMaxBatch] = {};
     dds_sample_info_t infos[kMaxBatch];
@@ -163,23 +187,10 @@ class Reader {
       ++valid;
     }
     dds_return_loan(reader_.handle(), samples, taken);
+    taken_out = static_cast<int>(taken);
     return valid;
   }
-  // Takes every sample waiting, oldest first (take() hands out at most kMaxBatch at a time).
-  template <class F>
-  void take_all(F&& f) {
-    while (take(f) >= kMaxBatch) {
-    }
-  }
-  // Writers matched now; negative on error.
-  [[nodiscard]] int matched_writers() const {
-    dds_subscription_matched_status_t status{};
-    return dds_get_subscription_matched_status(reader_.handle(), &status) < 0 ? -1
-                                                                                : static_cast<int>(status.current_count);
-  }
-  [[nodiscard]] bool is_open() const { return reader_.is_open(); }
 
- private:
   Entity topic_;
   Entity reader_;
 };
