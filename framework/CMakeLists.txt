@@ -3,6 +3,7 @@ add_library(hanav_framework STATIC
   core/diagnostics.cpp
   core/log.cpp
   plugin_host/abi_check.cpp
+  plugin_host/elf_probe.cpp
   plugin_host/plugin_registry.cpp
   config/yaml_file.cpp
   config/param_validation.cpp

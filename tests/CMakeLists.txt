@@ -19,6 +19,7 @@ endfunction()
 hanav_unit_test(plugin_registry_test unit/plugin_registry_test.cpp)
 hanav_unit_test(pipeline_validation_test unit/pipeline_validation_test.cpp)
 hanav_unit_test(plugin_isolation_test unit/plugin_isolation_test.cpp)
+hanav_unit_test(elf_probe_test unit/elf_probe_test.cpp)
 # hanav::dds: loopback config, ROS 2 type names, typed readers and writers (domains: tests/README.md).
 hanav_unit_test(dds_test unit/dds_test.cpp)
 target_link_libraries(dds_test PRIVATE hanav::dds hanav_plugin_testing)
@@ -109,3 +110,8 @@ target_link_libraries(prediction_test PRIVATE hanav_eval)
 hanav_unit_test(cli_predict_test unit/cli_predict_test.cpp)
 target_link_libraries(cli_predict_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_predict_test hanav_constant_velocity)
+# Issue #12's defects as a user met them (the binary: a crash would show as a signal).
+hanav_unit_test(cli_robustness_test unit/cli_robustness_test.cpp)
+add_dependencies(cli_robustness_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm
+                 hanav_velocity hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle
+                 hanav_dynamic_obstacle)

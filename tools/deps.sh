@@ -9,10 +9,15 @@ HANAV_DEBIAN_PACKAGES=(
   libyaml-cpp-dev libfmt-dev cyclonedds-dev cyclonedds-tools libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev python3
 )
+# The fuzz targets only (tests/fuzz/run.sh): clang with libFuzzer and the sanitizer runtimes.
+HANAV_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
+# The packages of "$@" (default: HANAV_DEBIAN_PACKAGES) that are not installed.
 hanav_missing_packages() {
   local missing=()
-  for p in "${HANAV_DEBIAN_PACKAGES[@]}"; do
+  local wanted=("$@")
+  [[ ${#wanted[@]} -gt 0 ]] || wanted=("${HANAV_DEBIAN_PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
@@ -20,9 +25,10 @@ hanav_missing_packages() {
   echo "${missing[@]:-}"
 }
 
+# Installs the missing packages of "$@" (default: HANAV_DEBIAN_PACKAGES).
 hanav_install_deps() {
   local missing
-  missing="$(hanav_missing_packages)"
+  missing="$(hanav_missing_packages "$@")"
   [[ -z "$missing" ]] && return 0
   if [[ "$(id -u)" -eq 0 ]]; then
     echo "hanav: installing missing Debian packages: $missing" >&2

@@ -1,7 +1,13 @@
 // hanav: one binary, sub-commands (ARCHITECTURE.md §11). `--json` output goes to standard output
 // as one JSON document; human-readable text goes to standard error.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "framework/app/commands.hpp"
 #include "framework/core/log.hpp"
@@ -46,11 +52,11 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "records as one JSON document on standard output");
 
   hanav::framework::app::RunCommandOptions run;
-  long run_seed = 0;
+  std::string run_seed;  // checked below: CLI11's own number check prints a 309-digit bound
   auto* run_cmd = app.add_subcommand("run", "one simulated episode of a scenario; exit 0 when its expectations hold");
   run_cmd->add_option("scenario", run.scenario, "scenario file (hanav_scenario: 1)")->required();
   run_cmd->add_option("--pipeline", run.pipeline, "pipeline file (default: the scenario's run.pipeline)");
-  auto* seed_opt = run_cmd->add_option("--seed", run_seed, "seed (default: the scenario's run.seed)")->check(CLI::NonNegativeNumber);
+  auto* seed_opt = run_cmd->add_option("--seed", run_seed, "seed, a whole number in [0, 2^63 - 1] (default: the scenario's run.seed)");
   run_cmd->add_option("--out", run.out, "write the log, metrics and plots into this folder");
   run_cmd->add_option("--set", run.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
   run_cmd->add_flag("--json", run.json, "metrics as one JSON document on standard output");
@@ -103,7 +109,17 @@ int main(int argc, char** argv) {
   if (plan_cmd->parsed()) return hanav::framework::app::run_plan(global, plan);
   if (bench_cmd->parsed()) return hanav::framework::app::run_bench(global, bench);
   if (run_cmd->parsed()) {
-    if (seed_opt->count() > 0) run.seed = run_seed;
+    if (seed_opt->count() > 0) {
+      // The range of run.seed in a scenario file; a repetition k uses seed + k.
+      std::int64_t seed = -1;
+      const auto [end, ec] = std::from_chars(run_seed.data(), run_seed.data() + run_seed.size(), seed);
+      if (ec != std::errc() || end != run_seed.data() + run_seed.size() || seed < 0) {
+        fmt::print(stderr, "--seed: must be a whole number from 0 to {}, got '{}'\n", std::numeric_limits<std::int64_t>::max(),
+                   run_seed);
+        return 2;
+      }
+      run.seed = static_cast<long>(seed);
+    }
     return hanav::framework::app::run_run(global, run);
   }
   if (eval_cmd->parsed()) return hanav::framework::app::run_eval(global, evaluation);

@@ -8,20 +8,46 @@
 namespace hanav::framework {
 
 std::optional<YamlFile> load_yaml_file(const std::filesystem::path& path, Diagnostics& diagnostics) {
+  const SourceLocation file_location{path.string(), 0, 0};
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) {
+    diagnostics.add(file_location, "", "is a directory; a YAML file is expected here");
+    return std::nullopt;
+  }
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    diagnostics.add(file_location, "", "is not a regular file; a YAML file is expected here");
+    return std::nullopt;
+  }
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxYamlFileBytes) {
+      diagnostics.add(file_location, "",
+                      fmt::format("is {} bytes; a pipeline or scenario file may have at most {} bytes", size, kMaxYamlFileBytes));
+      return std::nullopt;
+    }
+  }
   std::ifstream in(path);
   if (!in) {
-    diagnostics.add({path.string(), 0, 0}, "", "cannot open file");
+    diagnostics.add(file_location, "", "cannot open file");
     return std::nullopt;
   }
   try {
     YamlFile file{path, YAML::Load(in), {}};
     if (!file.root.IsMap()) {
-      diagnostics.add(location_of(file, file.root), "", "the file must hold a YAML map at its top level");
+      const bool empty = !file.root.IsDefined() || file.root.IsNull();
+      diagnostics.add(location_of(file, file.root), "",
+                      empty ? "the file is empty; it must hold a YAML map at its top level (e.g. 'hanav_pipeline: 1' or "
+                              "'hanav_scenario: 1' and the rest)"
+                            : "the file must hold a YAML map at its top level");
       return std::nullopt;
     }
     return file;
   } catch (const YAML::Exception& e) {
     diagnostics.add({path.string(), e.mark.line + 1, e.mark.column + 1}, "", fmt::format("YAML syntax error: {}", e.msg));
+    return std::nullopt;
+  } catch (const std::exception& e) {  // a read error (e.g. the file vanished or is unreadable)
+    diagnostics.add(file_location, "", fmt::format("cannot read file: {}", e.what()));
     return std::nullopt;
   }
 }

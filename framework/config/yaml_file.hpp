@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,15 +13,18 @@
 
 namespace hanav::framework {
 
-
 struct YamlFile {
   std::filesystem::path path;  // as given
   YAML::Node root;
   std::vector<std::pair<std::string, std::string>> overridden;  // key path, "--set k=v" (applied overrides)
 };
 
-// Parses `path`. On a missing file or a syntax error, returns nullopt and adds a diagnostic with
-// the file, line and column of the error.
+// The largest pipeline or scenario file accepted (the shipped ones are a few kB).
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 16u << 20;
+
+// Parses `path`. On a missing file, a directory or special file, a file larger than
+// kMaxYamlFileBytes, an empty file, a read error or a syntax error, returns nullopt and adds a
+// diagnostic with the file (and the line and column of a syntax error).
 std::optional<YamlFile> load_yaml_file(const std::filesystem::path& path, Diagnostics& diagnostics);
 
 // Location of `node` in `file` (line/column 1-based; 0 for nodes without a mark, e.g. --set values).

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
@@ -11,6 +10,7 @@
 
 #include "framework/core/log.hpp"
 #include "framework/plugin_host/abi_check.hpp"
+#include "framework/plugin_host/elf_probe.hpp"
 #include "framework/plugin_host/guard.hpp"
 
 #ifndef HANAV_BUILD_PLUGIN_DIR
@@ -37,16 +37,18 @@ bool is_library_file(const fs::path& p) {
   return name.size() > 3 && (name.ends_with(".so") || name.find(".so.") != std::string::npos);
 }
 
+// The library's own check (elf_probe.hpp) before Boost.DLL or dlopen reads anything of it.
 bool has_hanav_section(const fs::path& path, std::string& why_not) {
-  try {
-    boost::dll::library_info info(path, /*throw_if_not_native=*/true);
-    const auto sections = info.sections();
-    if (std::find(sections.begin(), sections.end(), "hanav") != sections.end()) return true;
-    why_not = "is not a hanav plugin library (it has no 'hanav' section; plugins end with HANAV_PLUGIN_LIBRARY)";
-  } catch (const std::exception& e) {
-    why_not = fmt::format("is not a loadable native library ({})", e.what());
+  const ElfProbe probe = probe_elf_file(path, "hanav");
+  if (!probe.valid) {
+    why_not = fmt::format("is not a loadable plugin library ({})", probe.problem);
+    return false;
   }
-  return false;
+  if (!probe.has_section) {
+    why_not = "is not a hanav plugin library (it has no 'hanav' section; plugins end with HANAV_PLUGIN_LIBRARY)";
+    return false;
+  }
+  return true;
 }
 
 class CollectingRegistrar final : public Registrar {
@@ -167,9 +169,16 @@ std::vector<Status> PluginRegistry::load_search_path(const PluginSearchPath& pat
       }
       std::sort(files.begin(), files.end());
       for (const auto& file : files) {
-        std::string why_not;
-        if (!has_hanav_section(file, why_not)) {
-          log::debug("skipping {}: {}", file.string(), why_not);
+        // A foreign library is skipped quietly; a file that is not even a well-formed shared
+        // object (corrupt, truncated, a script named .so) is skipped with a warning. Neither stops
+        // the scan.
+        const ElfProbe probe = probe_elf_file(file, "hanav");
+        if (!probe.valid) {
+          log::warn("skipping {}: not a loadable plugin library ({})", file.string(), probe.problem);
+          continue;
+        }
+        if (!probe.has_section) {
+          log::debug("skipping {}: no 'hanav' section (not a hanav plugin)", file.string());
           continue;
         }
         if (Status s = load_library(file); !s) problems.push_back(std::move(s));

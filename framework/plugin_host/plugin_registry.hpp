@@ -2,7 +2,9 @@
 //
 // A library is a hanav plugin when it has the private ELF section `hanav` holding the two aliases
 // `hanav_abi` and `hanav_register` (see interfaces/include/hanav/register.hpp). Loading:
-//   1. library_info pre-filter (no dlopen, no static constructors run) for the `hanav` section;
+//   1. a checked ELF pre-filter (elf_probe.hpp: no dlopen, no static constructors run, no offset
+//      from the file trusted) for the `hanav` section. Scanning a folder, a foreign library is
+//      skipped quietly and a malformed one with a warning; neither stops the scan;
 //   2. dlopen with rtld_now | rtld_local (a missing symbol fails here, not mid-run);
 //   3. read `hanav_abi` and compare with the host's; refuse a mismatch naming both versions;
 //   4. call `hanav_register` with a registrar that copies every descriptor into the host;

@@ -22,6 +22,13 @@
 
 namespace hanav::framework::scenario {
 
+// Limits of what a scenario file may say (docs/scenarios.md, "Limits"), checked at load with the
+// key; the simulator checks the steps again for scenarios built in code.
+inline constexpr double kMaxCoordinate = 1e6;         // m, every point, pose and corner
+inline constexpr double kMinSimDt = 1e-4;             // s
+inline constexpr double kMaxTimeout = 7 * 86400.0;    // s of simulated time: a week
+inline constexpr std::int64_t kMaxSteps = 2'000'000;  // run.timeout / run.sim_dt
+
 struct Wall {
   Point2D from;
   Point2D to;

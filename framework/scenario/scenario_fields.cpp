@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "framework/scenario/scenario.hpp"
+
 namespace hanav::framework::scenario::detail {
 namespace {
 
@@ -34,6 +36,19 @@ bool numbers(const YAML::Node& node, std::size_t n, double* values) {
     const auto v = finite_number(node[i]);
     if (!v) return false;
     values[i] = *v;
+  }
+  return true;
+}
+
+// The coordinates of a point, pose or corner lie within ±kMaxCoordinate m (a scenario is a
+// building, not a planet; beyond that the cells a coordinate falls into overflow nothing, but the
+// number is a typo). False, with the offending value in `bad`, otherwise.
+bool within_world(const double* values, std::size_t n, double& bad) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::fabs(values[i]) > kMaxCoordinate) {
+      bad = values[i];
+      return false;
+    }
   }
   return true;
 }
@@ -107,6 +122,10 @@ bool Fields::point(const YAML::Node& node, const std::string& key, Point2D& out)
     error(node, key, fmt::format("{} must be a point [x, y] of exactly 2 numbers, got {}", key, got(node)));
     return false;
   }
+  if (double bad = 0.0; !within_world(v, 2, bad)) {
+    error(node, key, fmt::format("{}: coordinates must be within ±{:g} m, got {}", key, kMaxCoordinate, bad));
+    return false;
+  }
   out = {v[0], v[1]};
   return true;
 }
@@ -115,6 +134,10 @@ bool Fields::pose(const YAML::Node& node, const std::string& key, Pose2D& out) c
   double v[3] = {0.0, 0.0, 0.0};
   if (!numbers(node, 3, v)) {
     error(node, key, fmt::format("{} must be a pose [x, y, yaw] of exactly 3 numbers, got {}", key, got(node)));
+    return false;
+  }
+  if (double bad = 0.0; !within_world(v, 2, bad)) {
+    error(node, key, fmt::format("{}: coordinates must be within ±{:g} m, got {}", key, kMaxCoordinate, bad));
     return false;
   }
   out = {v[0], v[1], normalize_angle(v[2])};
@@ -128,6 +151,10 @@ bool Fields::corners(const YAML::Node& node, const std::string& key, Point2D& mi
     error(node, key,
           fmt::format("{} must be two corners [[min_x, min_y], [max_x, max_y]] of 2 numbers each, got {}", key,
                       got(node)));
+    return false;
+  }
+  if (double bad = 0.0; !within_world(a, 2, bad) || !within_world(b, 2, bad)) {
+    error(node, key, fmt::format("{}: coordinates must be within ±{:g} m, got {}", key, kMaxCoordinate, bad));
     return false;
   }
   if (!(a[0] < b[0]) || !(a[1] < b[1])) {

@@ -24,7 +24,7 @@ bool parse_geometry(const YAML::Node& g, const Fields& fields, Geometry& out) {
                   if (n["from"]) fields.point(n["from"], k + ".from", wall.from);
                   if (n["to"]) fields.point(n["to"], k + ".to", wall.to);
                   if (n["thickness"])
-                    fields.real(n["thickness"], k + ".thickness", RealRange::positive(), wall.thickness);
+                    fields.real(n["thickness"], k + ".thickness", {0.0, kMaxCoordinate, true, false}, wall.thickness);
                   geometry.walls.push_back(wall);
                 });
   for_each_item(
@@ -44,7 +44,7 @@ bool parse_geometry(const YAML::Node& g, const Fields& fields, Geometry& out) {
                   Circle circle;
                   if (!check_keys(n, {{"center", true}, {"radius", true}}, k, "a circle", fields.context())) return;
                   if (n["center"]) fields.point(n["center"], k + ".center", circle.center);
-                  if (n["radius"]) fields.real(n["radius"], k + ".radius", RealRange::positive(), circle.radius);
+                  if (n["radius"]) fields.real(n["radius"], k + ".radius", {0.0, kMaxCoordinate, true, false}, circle.radius);
                   geometry.circles.push_back(circle);
                 });
   out = std::move(geometry);

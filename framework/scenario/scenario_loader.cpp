@@ -11,6 +11,7 @@
 
 #include "framework/config/robot_profile.hpp"
 #include "framework/scenario/scenario_detail.hpp"
+#include "hanav/numeric.hpp"
 #include "hanav/world.hpp"
 
 namespace hanav::framework::scenario {
@@ -160,11 +161,17 @@ class ScenarioValidator {
       return;
     RunSettings& run = s_.run;
     if (const auto v = r["pipeline"]) fields_.existing_file(v, "run.pipeline", "the pipeline file", run.pipeline);
-    if (const auto v = r["sim_dt"]) fields_.real(v, "run.sim_dt", RealRange::positive(), run.sim_dt);
-    if (const auto v = r["timeout"]) fields_.real(v, "run.timeout", RealRange::positive(), run.timeout);
-    if (r["sim_dt"] && r["timeout"] && run.sim_dt > run.timeout) {
-      ctx_.error(r["sim_dt"], "run.sim_dt",
+    const bool dt_ok = !r["sim_dt"] || fields_.real(r["sim_dt"], "run.sim_dt", {kMinSimDt, 10.0, false, false}, run.sim_dt);
+    const bool timeout_ok =
+        !r["timeout"] || fields_.real(r["timeout"], "run.timeout", {0.0, kMaxTimeout, true, false}, run.timeout);
+    if (dt_ok && timeout_ok && run.sim_dt > run.timeout) {
+      ctx_.error(r["sim_dt"] ? r["sim_dt"] : r, "run.sim_dt",
                  fmt::format("run.sim_dt ({} s) is longer than run.timeout ({} s)", run.sim_dt, run.timeout));
+    } else if (std::int64_t steps = 0; dt_ok && timeout_ok && !ceil_to_count(run.timeout / run.sim_dt, kMaxSteps, steps)) {
+      ctx_.error(r["timeout"] ? r["timeout"] : r, "run.timeout",
+                 fmt::format("run.timeout / run.sim_dt is {:.3g} steps; a run may have at most {} (raise sim_dt or "
+                             "shorten the timeout)",
+                             run.timeout / run.sim_dt, kMaxSteps));
     }
     if (const auto v = r["seed"]) {
       std::int64_t seed = 0;

@@ -13,8 +13,8 @@
 namespace hanav::framework::scenario {
 namespace {
 
-// A geometry larger than this many cells is refused rather than allocated (10 000 x 10 000).
-constexpr double kMaxCells = 1.0e8;
+// A geometry larger than a map may be (sdk::kMaxMapCells, 8192 x 8192) is refused rather than allocated.
+constexpr double kMaxCells = static_cast<double>(sdk::kMaxMapCells);
 
 // Squared distance from p to the segment [a, b].
 double squared_distance_to_segment(const Point2D& p, const Point2D& a, const Point2D& b) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 #include "framework/config/param_validation.hpp"
 #include "framework/pipeline/pipeline.hpp"
@@ -11,6 +12,7 @@
 #include "framework/sim/contacts.hpp"
 #include "framework/sim/humans.hpp"
 #include "framework/sim/perception.hpp"
+#include "hanav/numeric.hpp"
 
 namespace hanav::framework::sim {
 
@@ -118,8 +120,14 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
   Twist2D command;
   PlanningMode mode = PlanningMode::kSingleBand;
   bool planned_once = false;
-  const long steps = static_cast<long>(std::ceil(sc.run.timeout / dt - 1e-9));
+  std::int64_t steps = 0;
+  if (!(dt > 0.0) || !ceil_to_count(sc.run.timeout / dt, scenario::kMaxSteps, steps)) {
+    return Status::invalid(fmt::format("run.timeout / run.sim_dt ({} s / {} s) is more than the {} steps a run may have",
+                                       sc.run.timeout, dt, scenario::kMaxSteps));
+  }
   std::string fault;
+  std::optional<double> no_path_since;  // the global planner has found no path since then
+  std::string no_path_message;
   log.end = EpisodeEnd::kTimeout;
   log.end_reason = fmt::format("timeout after {:.1f} s", sc.run.timeout);
   const RobotState far_away{{1e6, 1e6, 0.0}, {}, 0.0};
@@ -167,6 +175,17 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
         log.cycles.push_back(sample_cycle);
         if (cycle.status.code() == StatusCode::kStalled || cycle.status.code() == StatusCode::kOscillating)
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
+        // An unreachable goal: the global planner finds no path. An event when it starts, and the
+        // end reason says so if the run times out that way (issue #12: it only said "timeout").
+        const bool no_path =
+            cycle.status.code() == StatusCode::kNoSolution && cycle.status.message().starts_with("global planner:");
+        if (no_path && !no_path_since) {
+          no_path_since = t;
+          no_path_message = cycle.status.message();
+          log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
+        } else if (!no_path && cycle.status) {
+          no_path_since.reset();
+        }
         guarded("driver", [&] { return driver->send(command, t); });
       }
     }
@@ -197,6 +216,10 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
     }
     if (k >= steps) {
       log.end_time = t;
+      if (no_path_since) {
+        log.end_reason = fmt::format("timeout after {:.1f} s: no path to the goal since {:.2f} s ({})", sc.run.timeout,
+                                     *no_path_since, no_path_message);
+      }
       break;
     }
     // Advance the world by one step.

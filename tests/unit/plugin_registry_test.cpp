@@ -110,6 +110,33 @@ TEST(PluginRegistry, NonPluginsInAFolderAreSkippedButNamedFilesAreErrors) {
   EXPECT_EQ(registry.load_search_path(path).size(), 1u);
 }
 
+// Issue #12: a corrupt library in a plugin folder (its section-header offset zeroed, or pointing
+// past the end) crashed every command in Boost.DLL's section reader. Now: skipped with a warning,
+// the good plugin beside it loads; named directly, it is an error naming the file.
+TEST(PluginRegistry, ACorruptLibraryInAFolderIsSkippedAndTheOthersLoad) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "corrupt_plugins";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(kGood, dir / "libfixture_good.so");
+  for (const auto& [name, offset] : {std::pair{"libzeroed.so", std::uint64_t{0}}, std::pair{"libpastend.so", ~std::uint64_t{0} - 64}}) {
+    fs::copy_file(kGood, dir / name);
+    std::fstream f(dir / name, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(0x28);  // e_shoff in a 64-bit ELF header
+    f.write(reinterpret_cast<const char*>(&offset), sizeof offset);
+  }
+  hf::PluginRegistry registry;
+  hf::PluginSearchPath path;
+  path.entries = {dir};
+  EXPECT_TRUE(registry.load_search_path(path).empty());
+  EXPECT_EQ(registry.list().size(), 2u) << "the good library's two plugins";
+  hf::PluginRegistry named;
+  const hanav::Status s = named.load_library(dir / "libzeroed.so");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("libzeroed.so"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("section table"), std::string::npos) << s.message();
+  fs::remove_all(dir);
+}
+
 TEST(PluginRegistry, RefusesDuplicateKindAndNameNamingBothLibraries) {
   hf::PluginRegistry registry;
   ASSERT_TRUE(registry.load_library(kGood));

@@ -367,12 +367,12 @@ TEST_F(ScenarioLoader, RangesAreChecked) {
   text = edit(text, "  seed: 4", "  seed: -4");
   EXPECT_FALSE(load(text));
   expect_problem("world.geometry.resolution must be > 0, got 0", "resolution: 0", "world.geometry.resolution");
-  expect_problem("world.geometry.circles.0.radius must be > 0, got -1", "radius: -1",
+  expect_problem("world.geometry.circles.0.radius must be in (0, 1000000], got -1", "radius: -1",
                  "world.geometry.circles.0.radius");
   expect_problem("run.perception.field_of_view must be in (0, 6.28", "field_of_view: 7",
                  "run.perception.field_of_view");
-  expect_problem("run.timeout must be > 0, got 0", "timeout: 0", "run.timeout");
-  expect_problem("run.sim_dt must be > 0, got -0.1", "sim_dt: -0.1", "run.sim_dt");
+  expect_problem("run.timeout must be in (0, 604800], got 0", "timeout: 0", "run.timeout");
+  expect_problem("run.sim_dt must be in [0.0001, 10], got -0.1", "sim_dt: -0.1", "run.sim_dt");
   expect_problem("run.perception.rate_hz must be > 0", "rate_hz: 0", "run.perception.rate_hz");
   expect_problem("humans.0.speed must be > 0, got 0", "speed: 0", "humans.0.speed");
   expect_problem("humans.1.radius must be > 0, got 0", "    radius: 0", "humans.1.radius");
@@ -487,7 +487,7 @@ TEST_F(ScenarioLoader, SetOverridesApplyBeforeValidation) {
     EXPECT_EQ(d.where.file.rfind("--set " + set, 0), 0u) << d.format();
     EXPECT_NE(d.where.file.find(path_.string()), std::string::npos) << d.format();
   };
-  from_set("run.timeout must be > 0, got -1", "run.timeout=-1");
+  from_set("run.timeout must be in (0, 604800], got -1", "run.timeout=-1");
   from_set("unknown key 'speed' in the run block", "run.speed=3");
   from_set("robot.start must be a pose [x, y, yaw] of exactly 3 numbers, got a list of 2", "robot.start=[1, 2]");
   EXPECT_FALSE(load(kBase, {"humans.5.speed=1"}));

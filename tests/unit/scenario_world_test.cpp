@@ -411,7 +411,7 @@ TEST(ValidateCommand, PrintsEveryProblemWithFileLineAndColumn) {
   const fs::path ok = scenario_fixtures::write_file(dir / "ok.yaml", kHumanFree);
   r = hanav("validate " + ok.string() + " --set run.timeout=-5");
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find("--set run.timeout=-5 (applied to " + ok.string() + "): error: run.timeout must be > 0"),
+  EXPECT_NE(r.out.find("--set run.timeout=-5 (applied to " + ok.string() + "): error: run.timeout must be in (0, 604800]"),
             std::string::npos)
       << r.out;
   r = hanav("validate " + ok.string() + " --set run.timeout=30");

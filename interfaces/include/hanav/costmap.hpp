@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hanav/numeric.hpp"
 #include "hanav/types.hpp"
 
 namespace hanav {
@@ -81,10 +82,11 @@ class Costmap {
   [[nodiscard]] std::uint8_t at(unsigned mx, unsigned my) const { return cells_[index(mx, my)]; }
   void set(unsigned mx, unsigned my, std::uint8_t value) { cells_[index(mx, my)] = value; }
 
-  // World -> cell (floor). Returns false when the point lies outside the grid.
+  // World -> cell (floor). Returns false when the point lies outside the grid (or is NaN); a
+  // point far outside gives a cell just outside (-1 or the size), never an overflowed int.
   bool world_to_map(double wx, double wy, int& mx, int& my) const {
-    mx = static_cast<int>(std::floor((wx - geometry_.origin_x) / geometry_.resolution));
-    my = static_cast<int>(std::floor((wy - geometry_.origin_y) / geometry_.resolution));
+    mx = floor_to_int((wx - geometry_.origin_x) / geometry_.resolution, -1, static_cast<int>(geometry_.size_x));
+    my = floor_to_int((wy - geometry_.origin_y) / geometry_.resolution, -1, static_cast<int>(geometry_.size_y));
     return in_bounds(mx, my);
   }
   // Cell -> world coordinates of the cell centre.
@@ -101,13 +103,12 @@ class Costmap {
   // Cells covering a world rectangle, clipped to the grid.
   [[nodiscard]] CellBounds to_cells(const WorldBounds& b) const {
     if (b.empty()) return {};
+    // Clamped before the conversion: a rectangle reaching 1e300 m still covers the grid's edge.
     const auto clip_x = [&](double v) {
-      return std::clamp(static_cast<int>(std::floor((v - geometry_.origin_x) / geometry_.resolution)), 0,
-                        static_cast<int>(geometry_.size_x));
+      return floor_to_int((v - geometry_.origin_x) / geometry_.resolution, 0, static_cast<int>(geometry_.size_x));
     };
     const auto clip_y = [&](double v) {
-      return std::clamp(static_cast<int>(std::floor((v - geometry_.origin_y) / geometry_.resolution)), 0,
-                        static_cast<int>(geometry_.size_y));
+      return floor_to_int((v - geometry_.origin_y) / geometry_.resolution, 0, static_cast<int>(geometry_.size_y));
     };
     return {clip_x(b.min_x), clip_y(b.min_y), std::min(clip_x(b.max_x) + 1, static_cast<int>(geometry_.size_x)),
             std::min(clip_y(b.max_y) + 1, static_cast<int>(geometry_.size_y))};

@@ -137,7 +137,7 @@ WallProbe nearest_wall(const Costmap& map, Vector2 position, double range, int w
   if (map.size_x() == 0 || map.size_y() == 0 || !(resolution > 0.0) || !(range > 0.0)) return probe;
   const GridGeometry& g = map.geometry();
   const auto cell = [&](double v, double origin, unsigned size) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / resolution)), 0, static_cast<int>(size) - 1);
+    return floor_to_int((v - origin) / resolution, 0, static_cast<int>(size) - 1);
   };
   const int min_x = cell(position.x - range, g.origin_x, g.size_x);
   const int max_x = cell(position.x + range, g.origin_x, g.size_x);

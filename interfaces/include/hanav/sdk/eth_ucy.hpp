@@ -9,10 +9,13 @@
 //   for (const auto& [id, track] : table.tracks) { ... track.front().frame ... }
 //
 // A malformed row (not four numbers, non-finite values, a person id that is not a whole number,
-// frames of one person not increasing) is an error naming the file and line.
+// frames of one person not increasing) is an error naming the file and line, and so are values
+// beyond the limits below (positions within ±kMaxPedestrianCoordinate m, frames in
+// [0, kMaxPedestrianFrame], at most kMaxPedestrianRows rows): nothing a file says is used blindly.
 #pragma once
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -22,6 +25,10 @@
 #include "hanav/status.hpp"
 
 namespace hanav::sdk {
+
+inline constexpr double kMaxPedestrianCoordinate = 1e6;  // m
+inline constexpr double kMaxPedestrianFrame = 1e9;
+inline constexpr long kMaxPedestrianRows = 10'000'000;
 
 struct PedestrianRow {
   double frame = 0.0;
@@ -34,6 +41,10 @@ struct PedestrianTable {
 };
 
 inline Status load_eth_ucy(const std::string& file, PedestrianTable& out) {
+  {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) return Status::invalid(file + ": is a directory, not a pedestrian file");
+  }
   std::ifstream in(file);
   if (!in) return Status::invalid(file + ": cannot open the pedestrian file");
   out.tracks.clear();
@@ -52,6 +63,13 @@ inline Status load_eth_ucy(const std::string& file, PedestrianTable& out) {
         id < 0.0 || id > 1e9) {
       return Status::invalid(file + ":" + std::to_string(number) +
                                       ": values must be finite and the person id a non-negative whole number");
+    }
+    if (std::fabs(x) > kMaxPedestrianCoordinate || std::fabs(y) > kMaxPedestrianCoordinate || frame < 0.0 ||
+        frame > kMaxPedestrianFrame) {
+      return Status::invalid(file + ":" + std::to_string(number) + ": x and y must be within ±1e6 m and the frame in [0, 1e9]");
+    }
+    if (number > kMaxPedestrianRows) {
+      return Status::invalid(file + ":" + std::to_string(number) + ": more than 10000000 lines (the limit of a pedestrian file)");
     }
     std::vector<PedestrianRow>& track = out.tracks[static_cast<int>(id)];
     if (!track.empty() && frame <= track.back().frame) {

@@ -44,8 +44,8 @@
 //
 // Errors: every message starts with the file it is about, `<file>: <what>`; a problem with a YAML
 // key gives `<file>:<line>:<col>: <what> (key '<key>')`, 1-based. All YAML problems are reported
-// together, one per line. A missing file is kNotFound, anything else kInvalidArgument. Nothing
-// throws.
+// together, one per line. A missing file is kNotFound, anything else kInvalidArgument (a
+// directory, an image of more than kMaxMapCells pixels too). Nothing throws.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -68,6 +68,10 @@
 #include "hanav/status.hpp"
 
 namespace hanav::sdk {
+
+// The largest image a map may have (8192 x 8192 pixels: 410 m square at 5 cm); a bigger one is
+// refused before anything is allocated. The origin's x and y must lie within ±1e6 m.
+inline constexpr std::uint64_t kMaxMapCells = std::uint64_t{1} << 26;
 
 enum class MapMode : std::uint8_t { kTrinary = 0, kScale, kRaw };
 
@@ -212,6 +216,8 @@ inline Status read_map_yaml(const std::string& yaml_path, MapMetadata& meta) {
   meta = MapMetadata{};
   meta.yaml_path = yaml_path;
   {
+    std::error_code ec;
+    if (std::filesystem::is_directory(yaml_path, ec)) return Status::invalid(yaml_path + ": is a directory, not a map YAML file");
     std::ifstream probe(yaml_path);
     if (!probe) return Status::not_found(yaml_path + ": cannot open map file (" + std::strerror(errno) + ")");
   }
@@ -258,9 +264,21 @@ inline Status read_map_yaml(const std::string& yaml_path, MapMetadata& meta) {
     } else if (key == "origin") {
       double xyz[3] = {0.0, 0.0, 0.0};
       bool ok = value.IsSequence() && value.size() == 3;
-      for (std::size_t i = 0; ok && i < 3; ++i) ok = d::decode_finite(value[i], xyz[i]);
+      std::size_t bad = 3;  // the element that is not a finite number
+      for (std::size_t i = 0; ok && i < 3; ++i) {
+        ok = d::decode_finite(value[i], xyz[i]) && std::fabs(xyz[i]) <= 1e6;
+        if (!ok) bad = i;
+      }
       if (!ok) {
-        const std::string got = value.IsSequence() ? " (got " + std::to_string(value.size()) + " elements)" : "";
+        std::string got;
+        if (!value.IsSequence()) {
+          got = "";
+        } else if (value.size() != 3) {
+          got = " (got " + std::to_string(value.size()) + " elements)";
+        } else {
+          got = " (element " + std::to_string(bad) + ", '" + (value[bad].IsScalar() ? value[bad].Scalar() : std::string("a list")) +
+                "', is not a finite number within ±1e6)";
+        }
         d::add_problem(problems,
                        d::key_problem(yaml_path, value, key, "expected a list of exactly 3 numbers [x, y, yaw]" + got));
       } else {
@@ -320,6 +338,10 @@ inline Status read_map_yaml(const std::string& yaml_path, MapMetadata& meta) {
 // Reads a PGM image (`P5` binary or `P2` ASCII, maxval <= 255).
 inline Status read_pgm(const std::string& path, GrayImage& image) {
   image = GrayImage{};
+  {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return Status::invalid(path + ": is a directory, not a PGM image");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::not_found(path + ": cannot open image file (" + std::strerror(errno) + ")");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -357,6 +379,10 @@ inline Status read_pgm(const std::string& path, GrayImage& image) {
                            ") is not supported; maxval must be at most 255");
 
   const std::uint64_t count = static_cast<std::uint64_t>(width) * height;
+  if (count > kMaxMapCells) {
+    return Status::invalid(path + ": " + std::to_string(width) + " x " + std::to_string(height) +
+                           " pixels is more than a map may have (" + std::to_string(kMaxMapCells) + " cells)");
+  }
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster (Netpbm PGM specification).
     if (cursor.at_end())

@@ -1,0 +1,13 @@
+// Scenario YAML (hanav_scenario: 1) through the loader's validation (paths resolve against the
+// working directory; the seed corpus names configs/ files that exist).
+#include "framework/scenario/scenario.hpp"
+#include "fuzz_common.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  auto& registry = hanav::fuzz::registry();
+  const auto file = hanav::fuzz::yaml(data, size, HANAV_SOURCE_DIR "/configs/scenarios/fuzz_scenario.yaml");
+  if (!file) return 0;
+  hanav::framework::Diagnostics diagnostics;
+  (void)hanav::framework::scenario::validate_scenario(*file, registry, diagnostics);
+  return 0;
+}
