@@ -450,7 +450,8 @@ class PipelineValidator {
           continue;
         }
         if (n.kind == NodeKind::kSink) continue;
-        const auto s = std::find_if(slots.begin(), slots.end(), [&](const Slot& x) { return slot == x.name; });
+        const std::string& slot_name = slot;  // clang 14 cannot capture a structured binding
+        const auto s = std::find_if(slots.begin(), slots.end(), [&](const Slot& x) { return slot_name == x.name; });
         if (s == slots.end()) {
           std::vector<std::string> names;
           for (const auto& x : slots) names.emplace_back(x.name);

@@ -115,7 +115,7 @@ const WorldSnapshot& PipelineRunner::poll_sources(const WorldSnapshot& world) {
   // dds_goal keeps the last valid goal). The cycle goes on with what the sources left; the statuses
   // go to the sinks (CycleOutput::sources) and to source_report().
   for (auto& [id, source] : sources_) {
-    const Status s = guarded(id, [&] { return source->poll(world.time, polled_); });
+    const Status s = guarded(id, [&, &source = source] { return source->poll(world.time, polled_); });
     if (!s) source_report_ += fmt::format("{}{}: {}", source_report_.empty() ? "" : "; ", id, s.message());
   }
   return polled_;
@@ -226,7 +226,7 @@ double PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& re
   for (std::size_t i = 0; i < costmaps_.size(); ++i) costmap_snapshots_[i].version = costmaps_[i]->version();
   out.costmaps = costmap_snapshots_;
   const auto t0 = std::chrono::steady_clock::now();
-  for (auto& [id, sink] : sinks_) guarded(id, [&] { return sink->consume(out); });
+  for (auto& [id, sink] : sinks_) guarded(id, [&, &sink = sink] { return sink->consume(out); });
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -241,7 +241,7 @@ void PipelineRunner::publish_stop(const WorldSnapshot& world, const std::string&
 Status PipelineRunner::flush_sinks() {
   Status first = Status::ok();
   for (auto& [id, sink] : sinks_) {
-    Status s = guarded(id, [&] { return sink->flush(); });
+    Status s = guarded(id, [&sink = sink] { return sink->flush(); });
     if (!s && first) first = Status(s.code(), fmt::format("sink '{}': {}", id, s.message()));
   }
   return first;

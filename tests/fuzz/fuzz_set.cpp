@@ -5,6 +5,13 @@
 #include "framework/config/pipeline.hpp"
 #include "fuzz_common.hpp"
 
+// The plugins load before fuzzing starts: what their libraries allocate once at load is not a
+// leak of any input.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  (void)hanav::fuzz::registry();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto& registry = hanav::fuzz::registry();
   static const std::optional<hanav::framework::YamlFile> base = [] {

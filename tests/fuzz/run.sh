@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets (clang 14, build-fuzz/) and runs each for SECONDS (default 10) on its
 # corpus, seeded from configs/. Any crash, leak, timeout or out-of-memory fails (exit non-zero) and
-# leaves the input in build-fuzz/findings/. Usage: tests/fuzz/run.sh [SECONDS] [TARGET...]
+# leaves the input in build-fuzz/findings/. Leaks are libFuzzer's per-input check (an input that
+# leaves memory behind); the check at exit is off, since the plugin libraries loaded before fuzzing
+# (LLVMFuzzerInitialize) keep what their static constructors allocated. Usage: tests/fuzz/run.sh [SECONDS] [TARGET...]
 # The pipeline, scenario and --set targets validate against the main build's plugins (build/plugins):
 # run tools/test (or a build) first.
 set -euo pipefail
@@ -45,7 +47,7 @@ for t in "${TARGETS[@]}"; do
   [[ $t == fuzz_plugin_file ]] && max_len=262144
   echo "== $t: $SECONDS_EACH s ==" >&2
   # Scratch files and relative paths of the scenario target resolve from the source tree.
-  if ! (cd "$ROOT" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  if ! (cd "$ROOT" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 LSAN_OPTIONS=leak_check_at_exit=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$BUILD/tests/fuzz/$t" "$corpus" "$SEEDS/$t" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
         -max_len="$max_len" -artifact_prefix="$BUILD/findings/$t-" -print_final_stats=1 2> "$BUILD/$t.log"); then
     echo "FAILED: $t (see $BUILD/$t.log and $BUILD/findings/)" >&2
