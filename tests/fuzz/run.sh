@@ -22,7 +22,9 @@ fi
 cmake --build "$BUILD" -j "$(nproc)" --target hanav_fuzz_targets >&2
 
 # Seed corpora: what the shipped configuration files are (small ones; libFuzzer mutates from there).
-SEEDS="$BUILD/seeds"
+# One folder per run of this script (two may run at once, on different targets).
+SEEDS="$BUILD/seeds.$$"
+trap 'rm -rf "$SEEDS"' EXIT
 rm -rf "$SEEDS"
 mkdir -p "$SEEDS"/{fuzz_pipeline,fuzz_scenario,fuzz_map,fuzz_replay,fuzz_set,fuzz_plugin_file}
 cp "$ROOT"/configs/pipelines/*.yaml "$SEEDS/fuzz_pipeline/"
