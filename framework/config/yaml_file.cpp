@@ -53,6 +53,9 @@ std::optional<YamlFile> load_yaml_file(const std::filesystem::path& path, Diagno
 }
 
 SourceLocation location_of(const YamlFile& file, const YAML::Node& node) {
+  // An absent key, or what operator[] of a missing key on a const node gives (Mark() would throw
+  // YAML::InvalidNode: fuzz_scenario found it with a crowd without `region`), has no place.
+  if (!node.IsDefined()) return {file.path.string(), 0, 0};
   const YAML::Mark mark = node.Mark();
   if (mark.is_null() || mark.line < 0) return {file.path.string(), 0, 0};
   return {file.path.string(), mark.line + 1, mark.column + 1};

@@ -68,13 +68,26 @@ Status LayeredCostmap::update(const WorldSnapshot& world) {
   }
   LayerContext context{&world, first_update_};
   WorldBounds bounds;
-  for (auto& l : layers_) l.layer->update_bounds(context, bounds);
+  // Hot calls behind the exception guard too: a layer that throws fails this update, named.
+  for (auto& l : layers_) {
+    const Status s = guarded(l.name, [&] {
+      l.layer->update_bounds(context, bounds);
+      return Status::ok();
+    });
+    if (!s) return s;
+  }
   const CellBounds window = master_.to_cells(bounds);
   if (!window.empty()) {
     // As Nav2's LayeredCostmap::updateMap: clear the window, then let every layer write it.
     for (int y = window.min_y; y < window.max_y; ++y)
       for (int x = window.min_x; x < window.max_x; ++x) master_.set(static_cast<unsigned>(x), static_cast<unsigned>(y), cost::kFree);
-    for (auto& l : layers_) l.layer->update_costs(context, master_, window);
+    for (auto& l : layers_) {
+      const Status s = guarded(l.name, [&] {
+        l.layer->update_costs(context, master_, window);
+        return Status::ok();
+      });
+      if (!s) return s;
+    }
   }
   first_update_ = false;
   // The change counter: a 64-bit hash of the geometry and the cells, eight cells at a time

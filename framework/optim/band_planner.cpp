@@ -379,6 +379,8 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
         !thrown) {
       return fail(std::move(result), std::move(thrown));
     }
+    // A term that threw: its exception stopped at the problem (the solver saw a failed evaluation).
+    if (!problem_.fault().empty()) return fail(std::move(result), Status::internal(problem_.fault()));
     // A solver that reports success with NaN costs is as broken as one that says so.
     if (!std::isfinite(solved.final_cost) && solved.status != SolveStatus::kNumericalFailure &&
         solved.status != SolveStatus::kInvalidProblem) {

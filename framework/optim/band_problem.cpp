@@ -22,6 +22,8 @@ int BandProblem::group_of(const KnotRef& k) const {
 }
 
 void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<const BoundTerm> terms) {
+  fault_.clear();
+  current_ = nullptr;
   robot_ = &robot;
   humans_.assign(humans.begin(), humans.end());
   terms_.assign(terms.begin(), terms.end());

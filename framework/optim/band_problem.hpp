@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -51,6 +52,9 @@ class BandProblem final : public ProblemView {
   // Writes the current variable values back into the bands.
   void commit();
   [[nodiscard]] int num_bound_windows() const { return static_cast<int>(blocks_.size()); }
+  // What a term threw during an evaluation since the last build ("term 'x' threw an exception:
+  // …"), or empty. The evaluation itself returned false, as for a NaN residual.
+  [[nodiscard]] const std::string& fault() const { return fault_; }
 
   // ProblemView
   [[nodiscard]] int num_variables() const override { return static_cast<int>(x_.size()); }
@@ -115,6 +119,17 @@ class BandProblem final : public ProblemView {
     int group_count = 0;
   };
 
+  // The ProblemView evaluations without the exception shield (band_problem_evaluation.cpp).
+  bool residuals_unshielded(std::span<double> out);
+  bool constraints_unshielded(std::span<double> out);
+  bool jacobian_values_unshielded(std::span<double> values);
+  bool evaluate_block_unshielded(int index, std::span<const double* const> group_values, double* residuals,
+                                 double* jacobian);
+  bool constraint_jacobian_values_unshielded(std::span<double> values);
+  template <class F>
+  bool shielded(F&& evaluate) noexcept;
+  void note_fault(const char* what) noexcept;
+
   Band& band(int b) { return b == 0 ? *robot_ : *humans_[static_cast<std::size_t>(b - 1)].knots; }
   [[nodiscard]] int group_of(const KnotRef& k) const;
   void add_windows(int term_index, const TermSignature& sig, bool constraint);
@@ -133,6 +148,9 @@ class BandProblem final : public ProblemView {
   bool evaluate_gathered(const Block& b, double* residuals, double* full);
   bool numeric_jacobian(const Block& b, std::span<double> r, double* full);
   void remember_cost(double cost);  // of the residuals at the current values
+
+  const Block* current_ = nullptr;  // the block last gathered (the one being evaluated)
+  std::string fault_;               // a term's exception since the last build
 
   Band* robot_ = nullptr;
   std::vector<HumanBand> humans_;

@@ -4,13 +4,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <string>
 
 #include "hanav/sdk/jacobian.hpp"
 
 namespace hanav::framework::optim {
 
+// The solver calls these; a term that throws must not unwind through the solver plugin. The
+// exception becomes a failed evaluation (false, as for a NaN residual) and fault() names the term
+// (issue #12: the exception guard covers every hot call). No cost unless something throws.
+template <class F>
+bool BandProblem::shielded(F&& evaluate) noexcept {
+  try {
+    return evaluate();
+  } catch (const std::exception& e) {
+    note_fault(e.what());
+  } catch (...) {
+    note_fault("a non-standard exception");
+  }
+  return false;
+}
+
+void BandProblem::note_fault(const char* what) noexcept {
+  if (!fault_.empty()) return;  // the first one says it
+  try {
+    const std::string_view name = current_ != nullptr ? terms_[static_cast<std::size_t>(current_->term)].name : "?";
+    fault_ = "term '" + std::string(name) + "' threw an exception: " + what;
+  } catch (...) {
+    fault_ = "a term threw an exception";
+  }
+}
+
+bool BandProblem::residuals(std::span<double> out) {
+  return shielded([&] { return residuals_unshielded(out); });
+}
+bool BandProblem::constraints(std::span<double> out) {
+  return shielded([&] { return constraints_unshielded(out); });
+}
+bool BandProblem::jacobian_values(std::span<double> values) {
+  return shielded([&] { return jacobian_values_unshielded(values); });
+}
+bool BandProblem::evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
+                                 double* jacobian) {
+  return shielded([&] { return evaluate_block_unshielded(index, group_values, residuals, jacobian); });
+}
+bool BandProblem::constraint_jacobian_values(std::span<double> values) {
+  return shielded([&] { return constraint_jacobian_values_unshielded(values); });
+}
+
 void BandProblem::gather(const Block& b, const double* x) {
+  current_ = &b;  // the block a term exception would come from
   // Free components from the flat vector, fixed ones from the band; interior knots in one copy.
   for (int k = 0; k < b.knots; ++k) {
     if (b.free_from[k] >= 0) {
@@ -26,6 +71,7 @@ void BandProblem::gather(const Block& b, const double* x) {
 }
 
 void BandProblem::gather(const Block& b, std::span<const double* const> group_values) {
+  current_ = &b;
   // A group holds its knot's free components in order (dt only at the start, x y theta at a free goal).
   int group_position = 0;
   for (int k = 0; k < b.knots; ++k) {
@@ -115,7 +161,7 @@ void BandProblem::apply_update(std::span<const double> delta) {
   }
 }
 
-bool BandProblem::residuals(std::span<double> out) {
+bool BandProblem::residuals_unshielded(std::span<double> out) {
   if (jacobian_residuals_id_ == values_id_) {
     // The Jacobian was just evaluated at these values, and the residuals with it (the same values:
     // a term's residuals do not depend on whether its Jacobian is asked for).
@@ -154,7 +200,7 @@ void BandProblem::remember_cost(double cost) {
 }
 
 
-bool BandProblem::constraints(std::span<double> out) {
+bool BandProblem::constraints_unshielded(std::span<double> out) {
   for (std::size_t i = static_cast<std::size_t>(residual_blocks_); i < blocks_.size(); ++i) {
     const Block& b = blocks_[i];
     if (!evaluate(b, x_.data(), {}, out.data() + b.row, nullptr)) return false;

@@ -13,7 +13,7 @@ void BandProblem::jacobian_structure(std::span<int> rows, std::span<int> cols) c
   std::copy(jac_cols_.begin(), jac_cols_.end(), cols.begin());
 }
 
-bool BandProblem::jacobian_values(std::span<double> values) {
+bool BandProblem::jacobian_values_unshielded(std::span<double> values) {
   jacobian_residuals_id_ = 0;
   if (!fill_jacobian(0, residual_blocks_, values)) return false;
   jacobian_residuals_id_ = values_id_;  // residuals() may take them from here
@@ -48,7 +48,7 @@ ResidualBlock BandProblem::block(int index) const {
   return {b.row, b.rows, std::span<const int>(b.groups, static_cast<std::size_t>(b.group_count))};
 }
 
-bool BandProblem::evaluate_block(int index, std::span<const double* const> group_values, double* residuals,
+bool BandProblem::evaluate_block_unshielded(int index, std::span<const double* const> group_values, double* residuals,
                                  double* jacobian) {
   const Block& b = blocks_[static_cast<std::size_t>(index)];
   double* full = jacobian != nullptr ? scratch_jac_.data() : nullptr;
@@ -78,7 +78,7 @@ void BandProblem::constraint_jacobian_structure(std::span<int> rows, std::span<i
   std::copy(con_cols_.begin(), con_cols_.end(), cols.begin());
 }
 
-bool BandProblem::constraint_jacobian_values(std::span<double> values) {
+bool BandProblem::constraint_jacobian_values_unshielded(std::span<double> values) {
   return fill_jacobian(residual_blocks_, static_cast<int>(blocks_.size()), values);
 }
 

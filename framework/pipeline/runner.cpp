@@ -226,7 +226,11 @@ double PipelineRunner::publish(const WorldSnapshot& world, const CycleResult& re
   for (std::size_t i = 0; i < costmaps_.size(); ++i) costmap_snapshots_[i].version = costmaps_[i]->version();
   out.costmaps = costmap_snapshots_;
   const auto t0 = std::chrono::steady_clock::now();
-  for (auto& [id, sink] : sinks_) guarded(id, [&, &sink = sink] { return sink->consume(out); });
+  sink_report_.clear();
+  for (auto& [id, sink] : sinks_) {
+    const Status s = guarded(id, [&, &sink = sink] { return sink->consume(out); });
+    if (!s) sink_report_ += fmt::format("{}{}: {}", sink_report_.empty() ? "" : "; ", id, s.message());
+  }
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

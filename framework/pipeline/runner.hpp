@@ -71,6 +71,8 @@ class PipelineRunner {
   [[nodiscard]] const optim::BandPlanner& band_planner() const { return *band_planner_; }
   // The sources' non-ok statuses of the last cycle, "id: message; ..." (empty: every source ok).
   [[nodiscard]] const std::string& source_report() const { return source_report_; }
+  // The sinks' non-ok statuses (a sink that threw, named) of the last cycle; empty: every sink ok.
+  [[nodiscard]] const std::string& sink_report() const { return sink_report_; }
 
  private:
   PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
@@ -103,6 +105,7 @@ class PipelineRunner {
   std::vector<std::pair<std::string, Source*>> sources_;
   WorldSnapshot polled_;  // the world with the sources' data (reused)
   std::string source_report_;
+  std::string sink_report_;
   std::uint32_t overruns_ = 0;
   std::string driver_status_;
   bool hold_ = false;

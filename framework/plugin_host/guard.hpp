@@ -1,5 +1,8 @@
-// The plugin boundary: every call from the host into a plugin's cold methods goes through
-// `guarded`, which turns any exception into a Status naming the plugin (ARCHITECTURE.md §3).
+// The plugin boundary: every call from the host into a plugin goes through `guarded` - the cold
+// ones (configure, reset) and the hot ones (layer updates, sources, predictors, the mode policy,
+// the global planner, the solver, sinks, the simulator's driver and human models) - which turns any
+// exception into a Status naming the plugin (ARCHITECTURE.md §3). Terms are called by the solver,
+// so BandProblem shields them itself (band_problem_evaluation.cpp). No cost unless one throws.
 #pragma once
 
 #include <exception>

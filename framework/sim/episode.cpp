@@ -128,6 +128,8 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
   std::string fault;
   std::optional<double> no_path_since;  // the global planner has found no path since then
   std::string no_path_message;
+  bool in_plugin_fault = false;
+  bool in_sink_fault = false;
   log.end = EpisodeEnd::kTimeout;
   log.end_reason = fmt::format("timeout after {:.1f} s", sc.run.timeout);
   const RobotState far_away{{1e6, 1e6, 0.0}, {}, 0.0};
@@ -141,9 +143,14 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
     }
     humans.update_presence(t);
     if (request.robot_present) {
-      if (!driver->read_state(robot)) {
+      bool have_state = false;
+      const Status read = guarded("driver", [&] {
+        have_state = driver->read_state(robot);
+        return Status::ok();
+      });
+      if (!have_state) {
         log.end = EpisodeEnd::kSimulatorFault;
-        log.end_reason = "the driver reported no state";
+        log.end_reason = read ? "the driver reported no state" : read.message();
         log.end_time = t;
         break;
       }
@@ -179,6 +186,16 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
         // end reason says so if the run times out that way (issue #12: it only said "timeout").
         const bool no_path =
             cycle.status.code() == StatusCode::kNoSolution && cycle.status.message().starts_with("global planner:");
+        // A plugin that threw in a hot call (kInternal: the guard's status names it), and a sink
+        // that failed: an event when it starts, so the run's events say who and when.
+        const bool plugin_fault = cycle.status.code() == StatusCode::kInternal;
+        if (plugin_fault && !in_plugin_fault) log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
+        in_plugin_fault = plugin_fault;
+        const bool sink_fault = !runner->sink_report().empty();
+        if (sink_fault && !in_sink_fault) {
+          log.planner_events.push_back({t, StatusCode::kInternal, "sink " + runner->sink_report()});
+        }
+        in_sink_fault = sink_fault;
         if (no_path && !no_path_since) {
           no_path_since = t;
           no_path_message = cycle.status.message();
@@ -225,8 +242,17 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
     // Advance the world by one step.
     const Pose2D before = robot.pose;
     if (request.robot_present) {
-      driver->step(dt);
-      driver->read_state(robot);
+      const Status stepped = guarded("driver", [&] {
+        driver->step(dt);
+        (void)driver->read_state(robot);
+        return Status::ok();
+      });
+      if (!stepped) {  // a simulated base that throws ends the run, saying so
+        log.end = EpisodeEnd::kSimulatorFault;
+        log.end_reason = stepped.message();
+        log.end_time = t;
+        break;
+      }
     }
     if (!humans.step(t, dt, map, planner ? planner.get() : nullptr, request.robot_present ? robot : far_away,
                      request.robot_present ? log.robot_radius : 0.0,

@@ -63,7 +63,16 @@ bool Humans::step(double time, double dt, const Costmap& map, GlobalPlanner* pla
   view.planner_predictions = planner_predictions;
   for (Agent& a : agents_) {
     if (!a.present) continue;
-    if (!a.model->step(view, dt, a.track)) {
+    bool stepped = false;
+    const Status s = guarded(a.spec.model, [&] {
+      stepped = a.model->step(view, dt, a.track);
+      return Status::ok();
+    });
+    if (!s) {  // the run ends cleanly, saying which model threw
+      fault = fmt::format("human {} at t = {:.2f} s: {}", a.spec.agent.id, time, s.message());
+      return false;
+    }
+    if (!stepped) {
       fault = fmt::format("human {} (model {}): the model failed to step at t = {:.2f} s", a.track.id, a.spec.model, time);
       return false;
     }

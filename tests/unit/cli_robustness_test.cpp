@@ -1,10 +1,13 @@
 // Issue #12's defects, each as a user met it, run through the `hanav` binary: no crash (a signal
-// would give exit code -1 here), a located error instead, and the work bounded.
+// would give exit code -1 here), a located error instead, and the work bounded; and plugins that
+// throw in hot calls (fault injection).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 
@@ -110,6 +113,61 @@ TEST(Robustness, AnUnreachableGoalIsReportedAsNoPath) {
   const std::string text((std::istreambuf_iterator<char>(events)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("no_solution"), std::string::npos) << text;
   EXPECT_NE(text.find("no path"), std::string::npos) << text;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The last row of steps.csv: t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode.
+std::string last_step(const fs::path& out) {
+  const std::string text = read_text(out / "steps.csv");
+  const auto end = text.find_last_not_of('\n');
+  return text.substr(text.rfind('\n', end) + 1, end - text.rfind('\n', end));
+}
+
+// Fault injection (issue #12): a plugin that throws in a hot call - a layer's update, a term's
+// evaluate, a sink's consume, a human model's step (tests/fixtures/plugins/faulty_plugin.cpp) -
+// gives a status naming it, in the run's events; the planner's faults give a zero command and the
+// run goes on; a sink's leaves the command alone; a human model's ends the run cleanly.
+struct Fault {
+  std::string set;
+  std::string named;   // what the event says
+  bool robot_stops;    // the commands after it are zero
+  std::string ended;   // the end reason starts so
+};
+
+TEST(Robustness, APluginThatThrowsInAHotCallIsNamedAndTheRunGoesOnOrEndsCleanly) {
+  const std::string faulty = std::string(HANAV_FIXTURE_PLUGIN_DIR) + "/faulty";
+  for (const Fault& f : {
+           Fault{"pipeline.nodes.local_costmap.layers.1={plugin: faulty_layer, params: {throw_after: 30}}",
+                 "plugin 'nodes.local_costmap.layers.1' threw an exception: update_costs exploded on purpose", true,
+                 "timeout"},
+           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 100}}",
+                 "band planner: term 'nodes.local_planner.terms.6' threw an exception: evaluate exploded on purpose", true,
+                 "timeout"},
+           Fault{"pipeline.nodes.boom={kind: sink, plugin: faulty_sink, params: {throw_after: 5}}",
+                 "sink boom: plugin 'boom' threw an exception: consume exploded on purpose", false, "goal_reached"},
+           Fault{"humans.0={id: 1, model: faulty_human, start: [13.0, 6.4, 3.14159], goal: [2.0, 6.4, 3.14159], params: "
+                 "{throw_after: 20}}",
+                 "plugin 'faulty_human' threw an exception: step exploded on purpose", false, "simulator_fault"},
+       }) {
+    const fs::path out = folder("fault");
+    const auto r = run_hanav("--plugin-path " + faulty + " run " + kOpenSpace + " --set '" + f.set + "' --out " + out.string());
+    EXPECT_GE(r.exit_code, 0) << "crashed: " << f.set << "\n" << r.out;
+    EXPECT_LE(r.exit_code, 1) << f.set << "\n" << r.out;
+    const std::string events = read_text(out / "events.csv");
+    EXPECT_NE(events.find(f.named), std::string::npos) << f.set << "\n" << events;
+    EXPECT_NE(events.find(",end,," + f.ended), std::string::npos) << f.set << "\n" << events;
+    if (f.robot_stops) {  // cmd_vx, cmd_vy, cmd_omega (columns 7-9) of the last step
+      std::vector<std::string> cols;
+      std::stringstream row(last_step(out));
+      for (std::string c; std::getline(row, c, ',');) cols.push_back(c);
+      ASSERT_EQ(cols.size(), 11u) << last_step(out);
+      EXPECT_EQ(cols[7] + cols[8] + cols[9], "0.0000000.0000000.000000") << last_step(out);
+    }
+  }
 }
 
 }  // namespace

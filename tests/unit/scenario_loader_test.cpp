@@ -472,6 +472,10 @@ TEST_F(ScenarioLoader, CrowdBlock) {
   EXPECT_FALSE(load(edit(edit(crowd, "count: 5", "count: -1"), "model: social_force", "model: replay")));
   expect_problem("crowd.count must be in [0, 1000], got -1", "count: -1", "crowd.count");
   expect_problem("a crowd cannot use the replay model", "model: replay", "crowd.model");
+  // Found by fuzz_scenario: a crowd without its required region threw YAML::InvalidNode out of the
+  // validator (the error was located at the missing key's node). Now: a missing-key error.
+  EXPECT_FALSE(load(edit(crowd, "  region: [[2, 0.5], [9.5, 3.5]]\n", "")));
+  EXPECT_NE(diagnostics_.format().find("region"), std::string::npos) << diagnostics_.format();
 }
 
 TEST_F(ScenarioLoader, SetOverridesApplyBeforeValidation) {
