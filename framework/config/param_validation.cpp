@@ -17,7 +17,20 @@ void ValidationContext::error(const YAML::Node& at, const std::string& key, cons
       return;
     }
   }
-  diagnostics->add(location_of(*file, at), key, message);
+  const SourceLocation where = location_of(*file, at);
+  // A block with no place in the file that an override reaches into (`--set nodes.foo.bar=1`
+  // makes the node `foo`): the override made it, name that one.
+  if (where.line == 0) {
+    for (auto it = file->overridden.rbegin(); it != file->overridden.rend(); ++it) {
+      const std::string& k = it->first;
+      if (!key.empty() && k.size() > key.size() && k.compare(0, key.size(), key) == 0 && k[key.size()] == '.') {
+        diagnostics->add({it->second + " (applied to " + file->path.string() + ", which made '" + key + "')", 0, 0}, key,
+                         message);
+        return;
+      }
+    }
+  }
+  diagnostics->add(where, key, message);
 }
 
 std::string join_key(const std::string& prefix, const std::string& key) {

@@ -115,6 +115,16 @@ TEST(Robustness, AnUnreachableGoalIsReportedAsNoPath) {
   EXPECT_NE(text.find("no path"), std::string::npos) << text;
 }
 
+TEST(Robustness, ABlockMadeBySetIsLocatedAtTheSetArgument) {
+  // `--set nodes.foo.bar=1` makes a node `foo` the file does not have; its errors name the override.
+  const auto r = run_hanav("validate " + kSource + "/configs/pipelines/cohan.yaml --set nodes.foo.bar=1");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("--set nodes.foo.bar=1 (applied to " + kSource + "/configs/pipelines/cohan.yaml, which made 'nodes.foo'): "
+                       "error: node 'foo' needs `kind:`"),
+            std::string::npos)
+      << r.out;
+}
+
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
