@@ -108,11 +108,15 @@ nodes:
   driver:
     plugin: pepper
     inputs: {command: local_planner}
-    params: {domain: 0, plan_timeout_s: 0.5, odom_timeout_s: 0.5}
+    # Pepper's clock is often not synchronised with this machine's: naoqi_driver2 stamps odometry
+    # with the robot's clock, so the stamp checks are off here (max_age_s 0: no limit; a robot
+    # clock up to an hour ahead accepted). With chrony on both, set them back (0.5 s, 10 s).
+    params: {domain: 0, plan_timeout_s: 0.5, odom_timeout_s: 0.5, max_age_s: 0.0, max_future_s: 3600.0}
   # The world from outside: the tracker's humans (e.g. an OptiTrack bridge at 10 Hz; stale after
   # 0.5 s means absent) and RViz2's "2D Goal Pose".
   humans_in: {kind: source, plugin: dds_humans, params: {domain: 0, stale_after_s: 0.5}}
   goal_in: {kind: source, plugin: dds_goal, params: {domain: 0}}
   # What the planner does, for RViz2 / ros2 topic echo (docs/ros2.md).
   # Wall-clock stamps, as ROS 2 nodes stamp theirs: RViz2 and tf compare them with the clock.
-  publish: {kind: sink, plugin: dds_publisher, params: {domain: 0, stamps: wall}}
+  # A live loop never waits for its viewers: a cycle the publishing thread cannot take is dropped, counted.
+  publish: {kind: sink, plugin: dds_publisher, params: {domain: 0, stamps: wall, when_behind: drop}}

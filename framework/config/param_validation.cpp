@@ -19,15 +19,20 @@ void ValidationContext::error(const YAML::Node& at, const std::string& key, cons
   }
   const SourceLocation where = location_of(*file, at);
   // A block with no place in the file that an override reaches into (`--set nodes.foo.bar=1`
-  // makes the node `foo`): the override made it, name that one.
+  // makes the node `foo`): the first override that made it is named. The error's key may be the
+  // block's or one of its missing children's (`nodes.foo.plugin`): the nearest enclosing block an
+  // override reaches into is the one.
   if (where.line == 0) {
-    for (auto it = file->overridden.rbegin(); it != file->overridden.rend(); ++it) {
-      const std::string& k = it->first;
-      if (!key.empty() && k.size() > key.size() && k.compare(0, key.size(), key) == 0 && k[key.size()] == '.') {
-        diagnostics->add({it->second + " (applied to " + file->path.string() + ", which made '" + key + "')", 0, 0}, key,
-                         message);
-        return;
+    for (std::string block = key; !block.empty();) {
+      for (const auto& [k, origin] : file->overridden) {
+        if (k.size() > block.size() && k.compare(0, block.size(), block) == 0 && k[block.size()] == '.') {
+          diagnostics->add({origin + " (applied to " + file->path.string() + ", which made '" + block + "')", 0, 0}, key,
+                           message);
+          return;
+        }
       }
+      const auto dot = block.rfind('.');
+      block = dot == std::string::npos ? std::string() : block.substr(0, dot);
     }
   }
   diagnostics->add(where, key, message);

@@ -1,5 +1,5 @@
-// Durations in fixed memory: log-spaced bins 0.5 % wide from 1 µs to about 26 s (values outside go
-// to the end bins), so the percentiles of a run of any length - `hanav live` for a day - cost 26 kB
+// Durations in fixed memory: log-spaced bins 0.5 % wide from 1 µs to about 25 s (values outside go
+// to the end bins), so the percentiles of a run of any length - `hanav live` for a day - cost 27 kB
 // and no allocation per sample. A percentile is the middle of its bin (within 0.25 % of a sample in
 // that bin; the largest sample clamps it) and uses the nearest-rank rule on n samples: rank
 // floor(q (n - 1)), as std::nth_element on the sorted samples.
@@ -26,6 +26,7 @@ class TimeHistogram {
   // The q-quantile (q in [0, 1]) in ms; 0 without samples.
   [[nodiscard]] double percentile(double q) const {
     if (count_ == 0) return 0.0;
+    if (!(q >= 0.0)) q = 0.0;  // NaN
     const auto rank = static_cast<std::uint64_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_ - 1));
     std::uint64_t seen = 0;
     for (std::size_t i = 0; i < kBins; ++i) {
@@ -38,7 +39,7 @@ class TimeHistogram {
  private:
   static constexpr double kMinMs = 1e-3;
   static constexpr double kRatio = 1.005;
-  static constexpr std::size_t kBins = 3300;  // 1e-3 * 1.005^3299 ms: about 26 s
+  static constexpr std::size_t kBins = 3420;  // the last bin starts at 1e-3 * 1.005^3418 ms: about 25 s
 
   static std::size_t index(double ms) {
     if (ms <= kMinMs) return 0;

@@ -139,6 +139,7 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
     while (next_goal_change < sc.robot.goal_changes.size() && sc.robot.goal_changes[next_goal_change].at <= t + 1e-9) {
       goal = sc.robot.goal_changes[next_goal_change++].goal;
       log.goal = goal;
+      no_path_since.reset();  // a new goal may be reachable
       runner->set_goal(goal);
     }
     humans.update_presence(t);
@@ -200,7 +201,7 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           no_path_since = t;
           no_path_message = cycle.status.message();
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
-        } else if (!no_path && cycle.status) {
+        } else if (!no_path) {  // any other outcome: no claim that the goal is unreachable
           no_path_since.reset();
         }
         guarded("driver", [&] { return driver->send(command, t); });

@@ -123,6 +123,11 @@ TEST(Robustness, ABlockMadeBySetIsLocatedAtTheSetArgument) {
                        "error: node 'foo' needs `kind:`"),
             std::string::npos)
       << r.out;
+  // A missing child of such a block (its key is the child's) names the override too.
+  const auto m = run_hanav("validate " + kSource + "/configs/pipelines/cohan.yaml --set nodes.foo.kind=sink");
+  EXPECT_EQ(m.exit_code, 1) << m.out;
+  EXPECT_NE(m.out.find("--set nodes.foo.kind=sink (applied to "), std::string::npos) << m.out;
+  EXPECT_EQ(m.out.find("cohan.yaml: error"), std::string::npos) << "no error without a place: " << m.out;
 }
 
 std::string read_text(const fs::path& p) {

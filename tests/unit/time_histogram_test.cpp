@@ -49,7 +49,12 @@ TEST(TimeHistogram, EndsAndEmpty) {
   EXPECT_LE(h.percentile(0.5), 1e-3);
   EXPECT_EQ(h.percentile(1.0), 1e9) << "the largest bin is clamped to the largest sample";
   EXPECT_EQ(h.max(), 1e9);
-  EXPECT_EQ(sizeof(TimeHistogram), sizeof(std::uint64_t) * 3300 + sizeof(std::uint64_t) + sizeof(double));
+  EXPECT_EQ(sizeof(TimeHistogram), sizeof(std::uint64_t) * 3420 + sizeof(std::uint64_t) + sizeof(double));
+  EXPECT_LE(h.percentile(std::nan("")), 1e-3) << "a NaN quantile is the smallest";
+  TimeHistogram s;
+  s.add(20000.0);  // 20 s: inside the last regular bin, not the overflow one
+  s.add(20000.0);
+  EXPECT_NEAR(s.percentile(0.5), 20000.0, 0.0026 * 20000.0);
 }
 
 }  // namespace

@@ -52,7 +52,10 @@ ParamSchema DdsPublisherSink::schema() {
   schema.add(ParamSpec::real("line_width", 0.05).unit("m").range(0.001, 10.0).doc("human plans: line width"));
   schema.add(ParamSpec::integer("queue", 8)
                  .range(1, 1000)
-                 .doc("cycles that may wait for the publishing thread; a cycle beyond them is dropped and counted"));
+                 .doc("cycles that may wait for the publishing thread"));
+  schema.add(ParamSpec::string("when_behind", "wait")
+                 .doc("when `queue` cycles wait: 'wait' for a free slot (nothing lost, deterministic: simulation) or "
+                      "'drop' the cycle and count it (the control loop never waits: live)"));
   schema.add(ParamSpec::real("wait_for_readers_s", 0.0)
                  .unit("s")
                  .range(0.0, 60.0)
@@ -69,6 +72,11 @@ Status DdsPublisherSink::configure(const Params& params, PluginHost& host) {
   if (!(colour_span_s_ > 0.0) || !std::isfinite(colour_span_s_) || !(line_width_ > 0.0) || !std::isfinite(line_width_)) {
     return Status::invalid(instance_ + ": colour_span_s and line_width must be finite and > 0");
   }
+  const std::string when_behind = params.string("when_behind");
+  if (when_behind != "wait" && when_behind != "drop") {
+    return Status::invalid(instance_ + ": when_behind must be 'wait' or 'drop' (got '" + when_behind + "')");
+  }
+  drop_when_behind_ = when_behind == "drop";
   const std::int64_t queue = params.integer("queue");
   if (queue < 1 || queue > 1000) return Status::invalid(instance_ + ": queue must be in 1..1000");
   if (thread_.joinable()) return {StatusCode::kFailedPrecondition, instance_ + ": configured twice"};
@@ -234,7 +242,10 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
   std::unique_ptr<Frame> frame;
   Status failure;
   {
-    const std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    // `when_behind: wait` (the default): nothing is lost and a simulated run's output is the
+    // same on every machine; the thread frees a slot within one frame's publishing time.
+    if (!drop_when_behind_) space_.wait(lock, [&] { return queued_.size() < queue_limit_; });
     failure = std::move(pending_failure_);
     pending_failure_ = Status::ok();
     if (queued_.size() >= queue_limit_) {
@@ -351,8 +362,13 @@ void DdsPublisherSink::run_thread() {
     std::unique_ptr<Frame> frame = std::move(queued_.front());
     queued_.pop_front();
     busy_ = true;
+    space_.notify_one();
     lock.unlock();
-    publish(*frame);
+    try {
+      publish(*frame);
+    } catch (const std::exception& e) {  // e.g. out of memory growing a buffer: counted, not fatal
+      count(Status::internal(std::string("publishing threw: ") + e.what()));
+    }
     lock.lock();
     ++cycles_;
     spare_.push_back(std::move(frame));

@@ -34,8 +34,10 @@
 // frame and hands it to the sink's publishing thread, which converts and writes the samples: the
 // control cycle pays for the copy, not for the serialisation (issue #11: publishing adds at most
 // 0.2 ms to a cycle). A writer never waits (a full history of unacknowledged samples refuses the
-// sample). `queue` frames may wait; when the thread is that far behind, the cycle is dropped and
-// counted (a due costmap or a changed global path is then sent with the next cycle). `consume` never
+// sample). `queue` frames may wait; when the thread is that far behind, `consume` waits for a slot
+// (`when_behind: wait`, the default: nothing lost, the same output on every machine) or drops the
+// cycle and counts it (`drop`, for live use; a due costmap or a changed global path is then sent
+// with the next cycle). An exception while publishing is counted as a failed write. `consume` never
 // throws and returns the first failure the thread met since the last call; `flush` waits until
 // every frame is written and reports the failures of the run. Frames and message buffers grow to
 // the largest cycle and are reused.
@@ -149,9 +151,11 @@ class DdsPublisherSink final : public Sink {
   mutable std::mutex mutex_;
   std::condition_variable wake_;      // a frame queued, or stop
   std::condition_variable idle_;      // the queue drained
+  std::condition_variable space_;     // a frame left the queue
   std::deque<std::unique_ptr<Frame>> queued_;
   std::vector<std::unique_ptr<Frame>> spare_;
   std::size_t queue_limit_ = 8;
+  bool drop_when_behind_ = false;  // `when_behind: drop`
   bool busy_ = false;  // the thread holds a frame
   bool stop_ = false;
   Status pending_failure_;  // the first failure since the last consume

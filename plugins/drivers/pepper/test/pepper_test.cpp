@@ -116,7 +116,8 @@ TEST(Pepper, CommandsAreLimitedToTheMoveConfigAndOdometryIsAMapPose) {
   ASSERT_TRUE(base.matched());
   base.set(1.0, 0.0, 0.0, {0.1, 0.0, 0.0});
   hanav::RobotState state;
-  ASSERT_TRUE(state_within_5s(driver, state));
+  // The base published its default pose before set(): wait for the set one.
+  ASSERT_TRUE(hanav::testing::within_5s([&] { return driver.read_state(state) && state.velocity.vx > 0.05; }));
   EXPECT_NEAR(state.pose.x, 1.0, 1e-12);  // odometry (1, 0, 0) seen from an origin at (1, 2, pi/2)
   EXPECT_NEAR(state.pose.y, 3.0, 1e-12);
   EXPECT_NEAR(state.pose.theta, std::numbers::pi / 2, 1e-12);
