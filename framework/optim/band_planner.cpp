@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "framework/plugin_host/guard.hpp"
 #include "hanav/sdk/kinematics.hpp"
@@ -77,7 +78,15 @@ Status BandPlanner::configure(const BandPlannerSettings& settings, const RobotLi
   }
   const SolverCapabilities caps = solver_->capabilities();
   for (const PlannerTerm& t : terms_) {
-    const TermSignature s = t.term->signature();
+    std::optional<TermSignature> got;
+    if (Status g = guarded(t.name, [&] {
+          got = t.term->signature();
+          return Status::ok();
+        });
+        !g) {
+      return g;
+    }
+    const TermSignature s = got.value_or(TermSignature{});
     // Residuals may be 0 before the first prepare (a term with nothing to bind until it sees a cycle).
     if (s.window < 1 || s.window > kMaxTermWindow || s.residuals < 0 || s.residuals > kMaxTermResiduals) {
       return Status::invalid(fmt::format("term '{}': unsupported signature (window {} must be 1..{}, residuals {} must be "
@@ -283,9 +292,14 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   bound_.clear();
   for (PlannerTerm& t : terms_) {
     if (!t.modes[static_cast<std::size_t>(request.mode)]) continue;  // not used in this mode (`modes:`)
-    Status s = guarded(t.name, [&] { return t.term->prepare(cycle); });
+    std::optional<TermSignature> got;
+    Status s = guarded(t.name, [&] {
+      Status prepared = t.term->prepare(cycle);
+      if (prepared) got = t.term->signature();  // a hot call too: behind the guard
+      return prepared;
+    });
     if (!s) return Status(s.code(), fmt::format("term '{}': {}", t.name, s.message()));
-    const TermSignature sig = t.term->signature();
+    const TermSignature sig = got.value_or(TermSignature{});
     if (sig.residuals < 0 || sig.residuals > kMaxTermResiduals) {
       return Status::invalid(fmt::format("term '{}': {} residuals per window after prepare (0..{} allowed)", t.name, sig.residuals,
                                          kMaxTermResiduals));
@@ -294,6 +308,7 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
     bound_.push_back({t.term.get(), t.adaptive_weight ? t.weight * multiplier : t.weight, t.constraint, t.name});
   }
   problem_.build(band_, human_bands_.problem_bands(), bound_);
+  if (!problem_.fault().empty()) return Status::internal(problem_.fault());  // a signature() that threw in build
   return Status::ok();
 }
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
+#include <string>
 
 namespace hanav::framework::optim {
 
@@ -30,7 +32,17 @@ void BandProblem::build(Band& robot, std::span<HumanBand> humans, std::span<cons
   signatures_.clear();
   sqrt_weight_.clear();
   for (const auto& t : terms_) {
-    signatures_.push_back(t.term->signature());
+    TermSignature sig;
+    try {
+      sig = t.term->signature();
+    } catch (const std::exception& e) {  // binds nothing; the planner reads fault() and fails the cycle
+      sig.residuals = 0;
+      if (fault_.empty()) fault_ = "term '" + std::string(t.name) + "' threw an exception: " + e.what();
+    } catch (...) {
+      sig.residuals = 0;
+      if (fault_.empty()) fault_ = "term '" + std::string(t.name) + "' threw a non-standard exception";
+    }
+    signatures_.push_back(sig);
     sqrt_weight_.push_back(std::sqrt(t.weight));
   }
   x_.clear();

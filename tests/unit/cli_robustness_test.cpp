@@ -162,6 +162,9 @@ TEST(Robustness, APluginThatThrowsInAHotCallIsNamedAndTheRunGoesOnOrEndsCleanly)
            Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 100}}",
                  "band planner: term 'nodes.local_planner.terms.6' threw an exception: evaluate exploded on purpose", true,
                  "timeout"},
+           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 10, throw_in: signature}}",
+                 "'nodes.local_planner.terms.6' threw an exception: signature exploded on purpose",
+                 true, "timeout"},
            Fault{"pipeline.nodes.boom={kind: sink, plugin: faulty_sink, params: {throw_after: 5}}",
                  "sink boom: plugin 'boom' threw an exception: consume exploded on purpose", false, "goal_reached"},
            Fault{"humans.0={id: 1, model: faulty_human, start: [13.0, 6.4, 3.14159], goal: [2.0, 6.4, 3.14159], params: "
