@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace hanav::dds {
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
 
 builtin_interfaces_msg_dds__Time_ to_time(double seconds) {
   if (!(seconds >= 0.0) || !std::isfinite(seconds) || seconds >= 2147483647.0) return {0, 0};

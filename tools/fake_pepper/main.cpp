@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     if (t + 1e-9 >= next_odom) {
       next_odom += 1.0 / odom_rate;
       nav_msgs_msg_dds__Odometry_ msg{};
-      const double wall = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+      const double wall = hanav::dds::wall_seconds();
       msg.header_.stamp_ = hanav::dds::to_time(wall);
       msg.header_.frame_id_ = const_cast<char*>("odom");
       msg.child_frame_id_ = const_cast<char*>("base_link");

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       h.state_ = speed > 0.0 ? 2 : 1;
     }
     hanav_msgs_msg_dds__TrackedHumans_ msg{};
-    msg.header_.stamp_ = hanav::dds::to_time(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+    msg.header_.stamp_ = hanav::dds::to_time(hanav::dds::wall_seconds());
     msg.header_.frame_id_ = frame;
     msg.humans_._buffer = people.data();
     msg.humans_._length = msg.humans_._maximum = static_cast<std::uint32_t>(people.size());

@@ -263,8 +263,7 @@ Status DdsPublisherSink::consume(const CycleOutput& cycle) {
   if (!frame) frame = std::make_unique<Frame>();  // warm-up: at most queue + 2 frames exist
   Frame& f = *frame;
   // The stamp; the band's poses are stamped this + their time along the band.
-  f.time = wall_stamps_ ? std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()
-                        : cycle.time;
+  f.time = wall_stamps_ ? hanav::dds::wall_seconds() : cycle.time;
   f.command = cycle.command;
   if (cycle.robot_trajectory != nullptr) {
     f.band.assign(cycle.robot_trajectory->begin(), cycle.robot_trajectory->end());

@@ -11,6 +11,7 @@
 
 #include "hanav/dds/dds.hpp"
 #include "hanav/dds/participant_params.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "hanav/params.hpp"
 #include "hanav/plugin.hpp"
 
@@ -56,7 +57,7 @@ class StampCheck {
   [[nodiscard]] const char* problem(const builtin_interfaces_msg_dds__Time_& stamp) const {
     if (stamp.sec_ == 0 && stamp.nanosec_ == 0) return nullptr;
     const double t = static_cast<double>(stamp.sec_) + 1e-9 * static_cast<double>(stamp.nanosec_);
-    const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double now = hanav::dds::wall_seconds();
     if (t > now + max_future_s_) return "a time stamp from the future (beyond max_future_s)";
     if (max_age_s_ > 0.0 && t < now - max_age_s_) return "a time stamp from the far past (older than max_age_s)";
     return nullptr;

@@ -32,8 +32,8 @@ hanav::Params params(std::initializer_list<hanav::testing::ParamOverride> overri
   return hanav::testing::params_from_schema(PepperDriver::schema(), overrides);
 }
 
-// The base's side: publishes odometry at 50 Hz from a thread (frame, pose, velocity settable),
-// reads the commands.
+// The base's side: once set() has given it a pose, publishes odometry at 50 Hz from a thread
+// (frame, pose, velocity settable), reads the commands.
 class FakeBase {
  public:
   explicit FakeBase(std::uint32_t domain) {
@@ -42,7 +42,7 @@ class FakeBase {
     EXPECT_TRUE(cmd_.open(participant_, "rt/cmd_vel"));
     thread_ = std::thread([this] {
       while (!quit_) {
-        if (publishing_) publish();
+        if (publishing_ && has_pose_) publish();
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
     });
@@ -56,6 +56,7 @@ class FakeBase {
     pose_ = {x, y, yaw};
     velocity_ = v;
     frame_ = frame;
+    has_pose_ = true;
   }
   void pause(bool paused) { publishing_ = !paused; }
   // Header stamps this far ahead of the wall clock (NaN: unstamped, as by default).
@@ -86,7 +87,7 @@ class FakeBase {
     msg.twist_.twist_ = hd::to_twist(velocity_);
     if (const double ahead = stamp_ahead_; std::isfinite(ahead)) {
       msg.header_.stamp_ =
-          hd::to_time(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() + ahead);
+          hd::to_time(hanav::dds::wall_seconds() + ahead);
     }
     (void)odom_.write(msg);
   }
@@ -99,6 +100,7 @@ class FakeBase {
   Twist2D velocity_;
   const char* frame_ = "odom";
   std::atomic<bool> publishing_{true};
+  std::atomic<bool> has_pose_{false};
   std::atomic<double> stamp_ahead_{std::numeric_limits<double>::quiet_NaN()};
   std::atomic<bool> quit_{false};
   std::thread thread_;
@@ -116,8 +118,7 @@ TEST(Pepper, CommandsAreLimitedToTheMoveConfigAndOdometryIsAMapPose) {
   ASSERT_TRUE(base.matched());
   base.set(1.0, 0.0, 0.0, {0.1, 0.0, 0.0});
   hanav::RobotState state;
-  // The base published its default pose before set(): wait for the set one.
-  ASSERT_TRUE(hanav::testing::within_5s([&] { return driver.read_state(state) && state.velocity.vx > 0.05; }));
+  ASSERT_TRUE(state_within_5s(driver, state));
   EXPECT_NEAR(state.pose.x, 1.0, 1e-12);  // odometry (1, 0, 0) seen from an origin at (1, 2, pi/2)
   EXPECT_NEAR(state.pose.y, 3.0, 1e-12);
   EXPECT_NEAR(state.pose.theta, std::numbers::pi / 2, 1e-12);
@@ -186,7 +187,9 @@ TEST(Pepper, AStampFromTheFutureAndASecondBaseAreRefusedAndTheNextCommandSaysSo)
   FakeBase base(125);
   hanav::testing::FakeHost host;
   PepperDriver driver;
-  ASSERT_TRUE(driver.configure(params({{"domain", std::int64_t{125}}}), host));
+  // A generous odom_timeout_s (the writer lock's silence) so that a loaded machine's pause in the
+  // first base's 50 Hz thread does not hand the topic to the second.
+  ASSERT_TRUE(driver.configure(params({{"domain", std::int64_t{125}}, {"odom_timeout_s", 2.0}}), host));
   ASSERT_TRUE(base.matched());
   base.set(2.0, 0.5, 0.0, {});
   base.stamp_ahead(0.0);  // stamped now: fine
@@ -205,7 +208,12 @@ TEST(Pepper, AStampFromTheFutureAndASecondBaseAreRefusedAndTheNextCommandSaysSo)
   EXPECT_NE(s.message().find("refused"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("future"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("in all)"), std::string::npos) << s.message();
+  const double restamped = hanav::dds::wall_seconds();
   base.stamp_ahead(0.0);
+  // The first base is followed again (a sample stamped after the future ones was taken): only
+  // then does a second base appear.
+  ASSERT_TRUE(hanav::testing::within_5s([&] { return driver.read_state(state) && state.stamp >= restamped; }));
+  EXPECT_NEAR(state.pose.x, 2.0, 1e-9);
 
   {
     FakeBase second(125);  // another base publishing on the same topic, elsewhere

@@ -17,6 +17,7 @@
 
 #include "dds_publisher_sink.hpp"
 #include "hanav/dds/dds.hpp"
+#include "hanav/dds/ros_conversions.hpp"
 #include "testing/dds_wait.hpp"
 #include "testing/fake_host.hpp"
 #include "testing/params_from_schema.hpp"
@@ -258,12 +259,11 @@ TEST(DdsPublisher, WallStampsAreThisMachinesClock) {
   hd::Reader<nav_msgs_msg_dds__Path_> local;
   ASSERT_TRUE(local.open(viewer, "rt/hanav/local_plan"));
   ASSERT_TRUE(matched_within_5s(local));
-  const auto wall = [] { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); };
   Cycle c;  // cycle time 12.25 s: not what is stamped
-  const double before = wall();
+  const double before = hanav::dds::wall_seconds();
   ASSERT_TRUE(sink.consume(c.out));
   ASSERT_TRUE(sink.flush());
-  const double after = wall();
+  const double after = hanav::dds::wall_seconds();
   ASSERT_TRUE(take_within_5s(local, [&](const nav_msgs_msg_dds__Path_& p) {
     const auto seconds = [](const builtin_interfaces_msg_dds__Time_& t) { return t.sec_ + 1e-9 * t.nanosec_; };
     EXPECT_GE(seconds(p.header_.stamp_), before - 1e-3);

@@ -5,7 +5,6 @@
 // Loopback only, domains 111-112 and 124 (tests/README.md).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -86,7 +85,7 @@ TEST(DdsGoal, GoalsStampedInTheFutureOrFarPastAreRefused) {
   hd::Writer<geometry_msgs_msg_dds__PoseStamped_> writer;
   ASSERT_TRUE(writer.open(rviz, "rt/goal_pose"));
   ASSERT_TRUE(hanav::testing::within_5s([&] { return writer.matched_readers() > 0; }));
-  const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double now = hanav::dds::wall_seconds();
   char map[] = "map";
   const auto stamped = [&](double x, double stamp) {
     auto g = goal(map, x, 0.0, 0.0);

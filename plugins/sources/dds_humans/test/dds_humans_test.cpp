@@ -6,7 +6,6 @@
 // Loopback only, domains 113-114 (tests/README.md).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -106,10 +105,6 @@ TEST(DdsHumans, TrackedHumansBecomeTheWorldsAndBadOnesAreLeftOut) {
   EXPECT_EQ(world.humans[0].pose.x, 7.0);
 }
 
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 TEST(DdsHumans, StampsFromTheFutureOrFarPastAndASecondPublisherAreRefused) {
   hanav::testing::FakeHost host;
   DdsHumansSource source;
@@ -131,29 +126,29 @@ TEST(DdsHumans, StampsFromTheFutureOrFarPastAndASecondPublisherAreRefused) {
     });
   };
   // A minute ahead of this clock, an hour behind it: refused whole, nothing used.
-  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now() + 60.0));
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, hanav::dds::wall_seconds() + 60.0));
   ASSERT_TRUE(poll_until_rejected(1, 1.0));
   EXPECT_NE(status.message().find("future"), std::string::npos) << status.message();
   EXPECT_TRUE(world.humans.empty());
-  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now() - 3600.0));
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, hanav::dds::wall_seconds() - 3600.0));
   ASSERT_TRUE(poll_until_rejected(2, 1.0));
   EXPECT_NE(status.message().find("far past"), std::string::npos) << status.message();
   EXPECT_TRUE(world.humans.empty());
   // Stamped now: used. Then a second tracker on the topic: its people are refused while the first talks.
-  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(first.send({person(1, 1.0, 1.0, 0.0)}, nullptr, hanav::dds::wall_seconds()));
   ASSERT_TRUE(hanav::testing::within_5s([&] {
     status = source.poll(1.0, world);
     return source.messages() == 1;
   }));
   EXPECT_TRUE(status) << status.message();
   ASSERT_EQ(world.humans.size(), 1u);
-  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, hanav::dds::wall_seconds()));
   ASSERT_TRUE(poll_until_rejected(3, 1.2));
   EXPECT_NE(status.message().find("second publisher"), std::string::npos) << status.message();
   ASSERT_EQ(world.humans.size(), 1u);
   EXPECT_EQ(world.humans[0].id, 1);
   // The first falls silent for longer than stale_after_s: the second one is followed.
-  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, wall_now()));
+  ASSERT_TRUE(second.send({person(2, 4.0, 4.0, 0.0)}, nullptr, hanav::dds::wall_seconds()));
   ASSERT_TRUE(hanav::testing::within_5s([&] {
     status = source.poll(2.0, world);
     return source.messages() == 2;

@@ -7,7 +7,6 @@
 // Loopback only, domains 118-119 and 123 (tests/README.md).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -176,10 +175,6 @@ TEST(DdsOdometry, OdometryBecomesTheRobotInTheMapFrameAndBadSamplesAreRefused) {
   EXPECT_LE(world.robot.pose.theta, kPi) << "normalised";
 }
 
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 nav_msgs_msg_dds__Odometry_ stamped(char* frame, double x, double stamp) {
   nav_msgs_msg_dds__Odometry_ o = odometry(frame, x, 0.0, 0.0, 0.0, 0.0, 0.0);
   o.header_.stamp_ = hd::to_time(stamp);
@@ -209,28 +204,28 @@ TEST(DdsOdometry, StampsFromTheFutureOrFarPastAndASecondPublisherAreRefused) {
   };
   char odom[] = "odom";
   // A minute ahead of this clock, an hour behind it (max_future_s 0.5, max_age_s 10): refused.
-  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now() + 60.0)));
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, hanav::dds::wall_seconds() + 60.0)));
   ASSERT_TRUE(poll_until(1.0, [&] { return source.rejected() == 1; }));
   EXPECT_NE(status.message().find("future"), std::string::npos) << status.message();
   expect_callers_robot(world.robot);
-  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now() - 3600.0)));
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, hanav::dds::wall_seconds() - 3600.0)));
   ASSERT_TRUE(poll_until(1.0, [&] { return source.rejected() == 2; }));
   EXPECT_NE(status.message().find("far past"), std::string::npos) << status.message();
   expect_callers_robot(world.robot);
   // Stamped now: used; a zero stamp (unstamped) too.
-  ASSERT_TRUE(first.write(stamped(odom, 1.0, wall_now())));
+  ASSERT_TRUE(first.write(stamped(odom, 1.0, hanav::dds::wall_seconds())));
   ASSERT_TRUE(poll_until(1.0, [&] { return source.accepted() == 1; }));
   EXPECT_EQ(world.robot.pose.x, 1.0);
   ASSERT_TRUE(first.write(stamped(odom, 1.5, 0.0)));
   ASSERT_TRUE(poll_until(1.1, [&] { return source.accepted() == 2; }));
   EXPECT_EQ(world.robot.pose.x, 1.5);
   // A second base on the topic while the first talks: refused, the first one's pose holds.
-  ASSERT_TRUE(second.write(stamped(odom, 9.0, wall_now())));
+  ASSERT_TRUE(second.write(stamped(odom, 9.0, hanav::dds::wall_seconds())));
   ASSERT_TRUE(poll_until(1.2, [&] { return source.rejected() == 3; }));
   EXPECT_NE(status.message().find("second publisher"), std::string::npos) << status.message();
   EXPECT_EQ(world.robot.pose.x, 1.5);
   // The first silent for longer than stale_after_s (0.5 s): the second is followed.
-  ASSERT_TRUE(second.write(stamped(odom, 9.0, wall_now())));
+  ASSERT_TRUE(second.write(stamped(odom, 9.0, hanav::dds::wall_seconds())));
   ASSERT_TRUE(poll_until(2.0, [&] { return source.accepted() == 3; }));
   EXPECT_EQ(world.robot.pose.x, 9.0);
   EXPECT_EQ(world.robot.stamp, 2.0);

@@ -12,6 +12,8 @@
 
 namespace hanav::dds {
 
+// The wall clock (system_clock) in seconds since the Unix epoch: what ROS header stamps hold.
+double wall_seconds();
 // Seconds (>= 0, finite) to Time; negative or non-finite gives 0.
 builtin_interfaces_msg_dds__Time_ to_time(double seconds);
 // The yaw as the quaternion (0, 0, sin(yaw/2), cos(yaw/2)).
