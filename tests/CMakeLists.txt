@@ -110,6 +110,12 @@ target_link_libraries(prediction_test PRIVATE hanav_eval)
 hanav_unit_test(cli_predict_test unit/cli_predict_test.cpp)
 target_link_libraries(cli_predict_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_predict_test hanav_constant_velocity)
+# Issue #12's soak in CI: five simulated minutes of crowd_hall with 30 respawning humans; exit 0
+# only when the resident memory stays flat after the warm-up (the hour-long run: docs/robustness.md).
+add_test(NAME soak_crowd_hall_5min
+         COMMAND hanav soak ${CMAKE_SOURCE_DIR}/configs/scenarios/crowd_hall.yaml --set crowd.count=30 --duration 300
+                 --every 30 --warmup 60)
+set_tests_properties(soak_crowd_hall_5min PROPERTIES LABELS scenario)
 # Issue #12's defects as a user met them (the binary: a crash would show as a signal).
 hanav_unit_test(cli_robustness_test unit/cli_robustness_test.cpp)
 add_dependencies(cli_robustness_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm

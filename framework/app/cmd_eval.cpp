@@ -16,6 +16,7 @@
 
 #include "framework/app/commands.hpp"
 #include "framework/app/scenario_runs.hpp"
+#include "framework/app/scratch_dir.hpp"
 #include "framework/app/variants.hpp"
 #include "framework/core/log.hpp"
 #include "framework/eval/report.hpp"

@@ -5,6 +5,7 @@
 
 #include "framework/app/commands.hpp"
 #include "framework/app/scenario_runs.hpp"
+#include "framework/app/scratch_dir.hpp"
 #include "framework/core/log.hpp"
 #include "framework/eval/summary.hpp"
 
@@ -13,18 +14,10 @@ namespace hanav::framework::app {
 int run_run(const GlobalOptions& options, const RunCommandOptions& run) {
   PluginRegistry registry;
   if (!load_plugins(options, registry)) return 2;
-  Diagnostics diagnostics;
-  SplitOverrides overrides;
-  split_overrides(run.sets, overrides, diagnostics);
   ScratchDir scratch;
   std::optional<LoadedScenario> loaded;
   std::optional<PipelineSpec> pipeline;
-  if (diagnostics.empty()) loaded = load_scenario_for_run(run.scenario, overrides.scenario, registry, scratch.path(), diagnostics);
-  if (loaded) pipeline = load_pipeline_for(*loaded, run.pipeline, overrides.pipeline, registry, diagnostics);
-  if (!loaded || !pipeline) {
-    fmt::print(stderr, "{}", diagnostics.format());
-    return 2;
-  }
+  if (!load_run_inputs(run.scenario, run.pipeline, run.sets, registry, scratch.path(), loaded, pipeline)) return 2;
   const std::uint64_t seed = run.seed ? static_cast<std::uint64_t>(*run.seed) : loaded->scenario.run.seed;
   RunOutcome outcome;
   if (Status s = run_once(*loaded, *pipeline, registry, seed, outcome); !s) {

@@ -52,6 +52,19 @@ struct RunCommandOptions {
 };
 int run_run(const GlobalOptions& options, const RunCommandOptions& run);
 
+struct SoakCommandOptions {
+  std::string scenario;
+  std::string pipeline;               // empty: the scenario's run.pipeline
+  std::optional<long> seed;           // empty: the scenario's run.seed
+  std::vector<std::string> sets;
+  double duration = 3600.0;           // s of simulated time
+  double every = 60.0;                // s between memory samples
+  double leg = 90.0;                  // s between the robot's goal changes (start <-> goal)
+  double warmup = 300.0;              // s before the memory baseline
+  double max_growth_mib = 8.0;        // resident memory may grow this much after the warm-up
+};
+int run_soak(const GlobalOptions& options, const SoakCommandOptions& soak);
+
 struct EvalCommandOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> pipelines;  // empty: each scenario's run.pipeline

@@ -61,6 +61,24 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
   run_cmd->add_flag("--json", run.json, "metrics as one JSON document on standard output");
 
+  hanav::framework::app::SoakCommandOptions soak;
+  std::string soak_seed;
+  auto* soak_cmd = app.add_subcommand(
+      "soak", "one long simulated run (the robot shuttles start <-> goal) that samples memory; exit 1 when it grows");
+  soak_cmd->add_option("scenario", soak.scenario, "scenario file (e.g. configs/scenarios/crowd_hall.yaml)")->required();
+  soak_cmd->add_option("--pipeline", soak.pipeline, "pipeline file (default: the scenario's run.pipeline)");
+  auto* soak_seed_opt =
+      soak_cmd->add_option("--seed", soak_seed, "seed, a whole number in [0, 2^63 - 1] (default: the scenario's run.seed)");
+  soak_cmd->add_option("--set", soak.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
+  soak_cmd->add_option("--duration", soak.duration, "simulated seconds (default 3600)")->check(CLI::Range(1.0, 604800.0));
+  soak_cmd->add_option("--every", soak.every, "simulated seconds between memory samples (default 60)")->check(CLI::Range(0.1, 86400.0));
+  soak_cmd->add_option("--leg", soak.leg, "simulated seconds between the robot's goal changes (default 90)")
+      ->check(CLI::Range(1.0, 86400.0));
+  soak_cmd->add_option("--warmup", soak.warmup, "simulated seconds before the memory baseline (default 300)")
+      ->check(CLI::Range(0.0, 604800.0));
+  soak_cmd->add_option("--max-growth-mib", soak.max_growth_mib, "allowed growth after the warm-up, MiB (default 8)")
+      ->check(CLI::Range(0.0, 1e6));
+
   hanav::framework::app::EvalCommandOptions evaluation;
   auto* eval_cmd = app.add_subcommand("eval", "scenarios x pipelines x repetitions: tables, plots, report.html");
   eval_cmd->add_option("scenarios", evaluation.scenarios, "scenario files")->required();
@@ -108,19 +126,24 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return hanav::framework::app::run_validate(global, files, sets, json);
   if (plan_cmd->parsed()) return hanav::framework::app::run_plan(global, plan);
   if (bench_cmd->parsed()) return hanav::framework::app::run_bench(global, bench);
-  if (run_cmd->parsed()) {
-    if (seed_opt->count() > 0) {
-      // The range of run.seed in a scenario file; a repetition k uses seed + k.
-      std::int64_t seed = -1;
-      const auto [end, ec] = std::from_chars(run_seed.data(), run_seed.data() + run_seed.size(), seed);
-      if (ec != std::errc() || end != run_seed.data() + run_seed.size() || seed < 0) {
-        fmt::print(stderr, "--seed: must be a whole number from 0 to {}, got '{}'\n", std::numeric_limits<std::int64_t>::max(),
-                   run_seed);
-        return 2;
-      }
-      run.seed = static_cast<long>(seed);
+  // The range of run.seed in a scenario file; a repetition k uses seed + k.
+  const auto parse_seed = [](const std::string& text, std::optional<long>& out) {
+    std::int64_t seed = -1;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (ec != std::errc() || end != text.data() + text.size() || seed < 0) {
+      fmt::print(stderr, "--seed: must be a whole number from 0 to {}, got '{}'\n", std::numeric_limits<std::int64_t>::max(), text);
+      return false;
     }
+    out = static_cast<long>(seed);
+    return true;
+  };
+  if (run_cmd->parsed()) {
+    if (seed_opt->count() > 0 && !parse_seed(run_seed, run.seed)) return 2;
     return hanav::framework::app::run_run(global, run);
+  }
+  if (soak_cmd->parsed()) {
+    if (soak_seed_opt->count() > 0 && !parse_seed(soak_seed, soak.seed)) return 2;
+    return hanav::framework::app::run_soak(global, soak);
   }
   if (eval_cmd->parsed()) return hanav::framework::app::run_eval(global, evaluation);
   if (predict_cmd->parsed()) return hanav::framework::app::run_predict(global, prediction);

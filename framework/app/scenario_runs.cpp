@@ -1,7 +1,6 @@
 #include "framework/app/scenario_runs.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <fstream>
 
@@ -59,6 +58,19 @@ std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, cons
   return spec;
 }
 
+bool load_run_inputs(const std::string& scenario_file, const std::string& pipeline_file, const std::vector<std::string>& sets,
+                     const PluginRegistry& registry, const std::filesystem::path& work_dir,
+                     std::optional<LoadedScenario>& loaded, std::optional<PipelineSpec>& pipeline) {
+  Diagnostics diagnostics;
+  SplitOverrides overrides;
+  split_overrides(sets, overrides, diagnostics);
+  if (diagnostics.empty()) loaded = load_scenario_for_run(scenario_file, overrides.scenario, registry, work_dir, diagnostics);
+  if (loaded) pipeline = load_pipeline_for(*loaded, pipeline_file, overrides.pipeline, registry, diagnostics);
+  if (loaded && pipeline) return true;
+  fmt::print(stderr, "{}", diagnostics.format());
+  return false;
+}
+
 bool runs_in_threads(const PipelineSpec& pipeline, const PluginRegistry& registry) {
   for (const NodeSpec& node : pipeline.nodes) {
     if (!node.solver) continue;
@@ -71,7 +83,12 @@ bool runs_in_threads(const PipelineSpec& pipeline, const PluginRegistry& registr
 
 Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, const PluginRegistry& registry, std::uint64_t seed,
                 RunOutcome& out) {
-  sim::EpisodeRequest request{&loaded.scenario, &pipeline, &loaded.world, &registry, seed, true};
+  sim::EpisodeRequest request;
+  request.scenario = &loaded.scenario;
+  request.pipeline = &pipeline;
+  request.world = &loaded.world;
+  request.registry = &registry;
+  request.seed = seed;
   if (Status s = sim::run_episode(request, out.log); !s) return s;
   bool humans_with_goals = false;
   for (const sim::HumanOutcome& h : out.log.human_outcomes) humans_with_goals = humans_with_goals || h.has_goal;
@@ -110,17 +127,6 @@ Status write_run_files(const RunOutcome& outcome, const Costmap& map, const std:
     if (Status s = write_text(dir / "beliefs.svg", eval::beliefs_svg(outcome.log)); !s) return s;
   }
   return write_text(dir / "trajectory.svg", eval::trajectory_svg(outcome.log, map));
-}
-
-ScratchDir::ScratchDir() {
-  path_ = std::filesystem::temp_directory_path() / fmt::format("hanav-{}", static_cast<long>(::getpid()));
-  std::error_code ec;
-  std::filesystem::create_directories(path_, ec);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
 }
 
 }  // namespace hanav::framework::app

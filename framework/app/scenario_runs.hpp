@@ -35,6 +35,13 @@ std::optional<PipelineSpec> load_pipeline_for(const LoadedScenario& loaded, cons
                                               const std::vector<Override>& overrides, const PluginRegistry& registry,
                                               Diagnostics& diagnostics);
 
+// What `run` and `soak` start with: the scenario (its world prepared in `work_dir`) and its pipeline
+// (`pipeline_file`, or the scenario's), with the --set arguments `sets`. Problems are printed to
+// standard error; false when there were any.
+bool load_run_inputs(const std::string& scenario_file, const std::string& pipeline_file, const std::vector<std::string>& sets,
+                     const PluginRegistry& registry, const std::filesystem::path& work_dir,
+                     std::optional<LoadedScenario>& loaded, std::optional<PipelineSpec>& pipeline);
+
 // False when a plugin of the pipeline may not run in several threads of one process (a solver whose
 // capabilities say thread_safe = false).
 bool runs_in_threads(const PipelineSpec& pipeline, const PluginRegistry& registry);
@@ -53,18 +60,5 @@ Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, cons
 // The run's files in `dir`: steps.csv, humans.csv, events.csv, timing.csv, metrics.json,
 // timeseries.svg, trajectory.svg.
 Status write_run_files(const RunOutcome& outcome, const Costmap& map, const std::filesystem::path& dir);
-
-// A process-private scratch folder (removed by the destructor).
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace hanav::framework::app

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <queue>
 #include <set>
+#include <vector>
 
 #include "framework/config/param_validation.hpp"
 #include "framework/config/robot_profile.hpp"
@@ -170,18 +173,29 @@ class PipelineValidator {
     if (have) spec_.robot = robot_limits_from(merged);
   }
 
+  // A list or map with more than kMaxPipelineItems entries: an error at it, and true.
+  bool too_many(const YAML::Node& items, const std::string& key, const char* what) {
+    if (items.size() <= kMaxPipelineItems) return false;
+    ctx_.error(items, key, fmt::format("{} {}: at most {} are allowed", items.size(), what, kMaxPipelineItems));
+    return true;
+  }
+
   void parse_nodes(const YAML::Node& nodes) {
     if (!nodes.IsMap()) {
       ctx_.error(nodes, "nodes", fmt::format("nodes must be a map of node id -> node, got a {}", yaml_type_name(nodes)));
       return;
     }
     if (nodes.size() == 0) ctx_.error(nodes, "nodes", "a pipeline needs at least one node");
+    if (too_many(nodes, "nodes", "nodes")) return;
     for (const auto& item : nodes) {
       NodeSpec node;
       node.id = item.first.Scalar();
-      declared_ids_.insert(node.id);
       node.where = location_of(file_, item.first);
       const std::string key = "nodes." + node.id;
+      if (!declared_ids_.insert(node.id).second) {
+        ctx_.error(item.first, key, fmt::format("node id '{}' is declared twice", node.id));
+        continue;
+      }
       if (node.id.empty() || !std::all_of(node.id.begin(), node.id.end(), [](char c) {
             return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
           })) {
@@ -318,6 +332,7 @@ class PipelineValidator {
       ctx_.error(layers, key + ".layers", "layers must be a list of {plugin: ..., params: {...}}");
       return;
     }
+    if (too_many(layers, key + ".layers", "layers")) return;
     for (std::size_t i = 0; i < layers.size(); ++i) {
       const std::string k = fmt::format("{}.layers.{}", key, i);
       if (!check_keys(layers[i], {{"plugin", true}, {"params"}}, k, "a layer", ctx_)) continue;
@@ -332,6 +347,7 @@ class PipelineValidator {
                  "a predictors node needs `predictors:`, a map of instance id -> {plugin: ..., params: {...}}");
       return;
     }
+    if (too_many(predictors, key + ".predictors", "predictors")) return;
     for (const auto& item : predictors) {
       const std::string id = item.first.Scalar();
       const std::string k = key + ".predictors." + id;
@@ -360,6 +376,7 @@ class PipelineValidator {
       ctx_.error(terms ? terms : n, key + ".terms", "a band_planner node needs `terms:`, a list of {plugin, weight, params}");
       return;
     }
+    if (too_many(terms, key + ".terms", "terms")) return;
     for (std::size_t i = 0; i < terms.size(); ++i) {
       const std::string k = fmt::format("{}.terms.{}", key, i);
       const YAML::Node t = terms[i];
@@ -502,28 +519,33 @@ class PipelineValidator {
     }
   }
 
-  // Kahn's algorithm; ties broken by file order so the order is deterministic.
+  // Kahn's algorithm; ties broken by file order so the order is deterministic: the ready node
+  // first in the file goes next (a min-heap of file positions). O((nodes + inputs) log nodes).
   void topological_sort() {
-    std::map<std::string, int> pending;
-    for (const auto& n : spec_.nodes) pending[n.id] = static_cast<int>(n.inputs.size());
-    std::set<std::string> done;
-    while (done.size() < spec_.nodes.size()) {
-      const NodeSpec* next = nullptr;
-      for (const auto& n : spec_.nodes) {
-        if (done.count(n.id)) continue;
-        const bool ready = std::all_of(n.inputs.begin(), n.inputs.end(), [&](const auto& in) { return done.count(in.second) > 0; });
-        if (ready) {
-          next = &n;
-          break;
-        }
+    const std::size_t count = spec_.nodes.size();
+    std::map<std::string, std::size_t> position;
+    for (std::size_t i = 0; i < count; ++i) position[spec_.nodes[i].id] = i;
+    std::vector<int> pending(count, 0);                 // inputs not yet ordered
+    std::vector<std::vector<std::size_t>> users(count);  // the nodes that take each node as an input
+    for (std::size_t i = 0; i < count; ++i) {
+      for (const auto& in : spec_.nodes[i].inputs) {
+        ++pending[i];
+        users[position.at(in.second)].push_back(i);
       }
-      if (next == nullptr) {
-        report_cycle(by_id_, done);
-        return;
-      }
-      done.insert(next->id);
-      spec_.order.push_back(next->id);
     }
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+    for (std::size_t i = 0; i < count; ++i)
+      if (pending[i] == 0) ready.push(i);
+    std::set<std::string> done;
+    while (!ready.empty()) {
+      const std::size_t next = ready.top();
+      ready.pop();
+      done.insert(spec_.nodes[next].id);
+      spec_.order.push_back(spec_.nodes[next].id);
+      for (std::size_t user : users[next])
+        if (--pending[user] == 0) ready.push(user);
+    }
+    if (done.size() < count) report_cycle(by_id_, done);
   }
 
   void report_cycle(const std::map<std::string, const NodeSpec*>& by_id, const std::set<std::string>& done) {
@@ -532,8 +554,9 @@ class PipelineValidator {
     for (const auto& n : spec_.nodes)
       if (!done.count(n.id)) { start = &n; break; }
     std::vector<std::string> walk;
+    std::set<std::string> walked;
     const NodeSpec* cur = start;
-    while (std::find(walk.begin(), walk.end(), cur->id) == walk.end()) {
+    while (walked.insert(cur->id).second) {
       walk.push_back(cur->id);
       for (const auto& in : cur->inputs) {
         if (!done.count(in.second)) {

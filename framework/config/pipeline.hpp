@@ -20,6 +20,10 @@
 
 namespace hanav::framework {
 
+// At most this many nodes in a pipeline, and layers, terms or predictors in one node
+// (docs/pipelines.md): a file cannot make validation or a cycle do unbounded work.
+inline constexpr std::size_t kMaxPipelineItems = 256;
+
 // Built-in composite nodes, and nodes that are one plugin.
 enum class NodeKind { kCostmap, kPredictors, kBandPlanner, kGlobalPlanner, kModePolicy, kDriver, kSource, kSink };
 const char* to_string(NodeKind kind);

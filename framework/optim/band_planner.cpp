@@ -312,6 +312,30 @@ Status BandPlanner::build_problem(const PlanRequest& request, double multiplier)
   return Status::ok();
 }
 
+Status BandPlanner::run_solver(const SolveOptions& options, SolveResult& solved) {
+  if (Status thrown = guarded(solver_name_, [&] {
+        solved = solver_->solve(problem_, options);
+        return Status::ok();
+      });
+      !thrown) {
+    return thrown;
+  }
+  // A term that threw: its exception stopped at the problem (the solver saw a failed evaluation).
+  if (!problem_.fault().empty()) return Status::internal(problem_.fault());
+  // A solver that reports success with NaN costs is as broken as one that says so.
+  if (!std::isfinite(solved.final_cost) && solved.status != SolveStatus::kNumericalFailure &&
+      solved.status != SolveStatus::kInvalidProblem) {
+    solved.status = SolveStatus::kNumericalFailure;
+  }
+  if (solved.status == SolveStatus::kInfeasible) {
+    return Status::no_solution(fmt::format("solver '{}': the hard constraints cannot all be met", solver_name_));
+  }
+  if (solved.status == SolveStatus::kNumericalFailure || solved.status == SolveStatus::kInvalidProblem) {
+    return {StatusCode::kNumericalFailure, fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))};
+  }
+  return Status::ok();
+}
+
 PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptions& options) {
   PlanResult result;
   band_.clear();
@@ -321,9 +345,13 @@ PlanResult BandPlanner::solve_fixed(const PlanRequest& request, const SolveOptio
   update_human_bands(request);
   if (Status s = build_problem(request, 1.0); !s) return fail(std::move(result), std::move(s));
   const auto t0 = std::chrono::steady_clock::now();
-  result.last_solve = solver_->solve(problem_, options);
+  const Status s = run_solver(options, result.last_solve);
   result.plan_time_ms = ms_since(t0);
   result.solver_iterations = result.last_solve.iterations;
+  if (!s) {
+    result.final_cost = result.last_solve.final_cost;  // what the solver reported, for the bench table
+    return fail(std::move(result), s);
+  }
   problem_.commit();
   result.final_cost = problem_.cost();
   result.band = band_;
@@ -387,30 +415,10 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
     options.max_iterations = settings_.inner_iterations;
     options.deadline = deadline;
     SolveResult solved;
-    if (Status thrown = guarded(solver_name_, [&] {
-          solved = solver_->solve(problem_, options);
-          return Status::ok();
-        });
-        !thrown) {
-      return fail(std::move(result), std::move(thrown));
-    }
-    // A term that threw: its exception stopped at the problem (the solver saw a failed evaluation).
-    if (!problem_.fault().empty()) return fail(std::move(result), Status::internal(problem_.fault()));
-    // A solver that reports success with NaN costs is as broken as one that says so.
-    if (!std::isfinite(solved.final_cost) && solved.status != SolveStatus::kNumericalFailure &&
-        solved.status != SolveStatus::kInvalidProblem) {
-      solved.status = SolveStatus::kNumericalFailure;
-    }
+    const Status s = run_solver(options, solved);
     result.last_solve = solved;
     result.solver_iterations += solved.iterations;
-    if (solved.status == SolveStatus::kInfeasible) {
-      return fail(std::move(result), Status::no_solution(fmt::format("solver '{}': the hard constraints cannot all be met",
-                                                                   solver_name_)));
-    }
-    if (solved.status == SolveStatus::kNumericalFailure || solved.status == SolveStatus::kInvalidProblem) {
-      return fail(std::move(result), Status(StatusCode::kNumericalFailure,
-                                            fmt::format("solver '{}' failed: {}", solver_name_, to_string(solved.status))));
-    }
+    if (!s) return fail(std::move(result), s);
     problem_.commit();
     multiplier *= settings_.weight_adapt_factor;
     if (solved.status == SolveStatus::kDeadline) break;
@@ -424,7 +432,7 @@ PlanResult BandPlanner::plan(const PlanRequest& request) {
   }
   for (const Knot& k : band_) {
     if (!std::isfinite(k.x) || !std::isfinite(k.y) || !std::isfinite(k.theta) || !std::isfinite(k.dt)) {
-      return fail(std::move(result), Status(StatusCode::kNumericalFailure, "band planner: the optimised band contains NaN"));
+      return fail(std::move(result), Status(StatusCode::kNumericalFailure, fmt::format("solver '{}' left NaN or infinity in the band", solver_name_)));
     }
   }
   human_bands_.trajectories(result.human_trajectories);

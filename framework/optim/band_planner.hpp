@@ -104,12 +104,17 @@ class BandPlanner {
     human_bands_.reset();
   }
   // For solver comparisons: a fresh band from the request's path, resized once, bound once, and
-  // solved once with `options` (no outer iterations, no feasibility check, no command).
+  // solved once with `options` (no outer iterations, no feasibility check, no command); a solver
+  // fault or failure is a failed result, as in plan().
   PlanResult solve_fixed(const PlanRequest& request, const SolveOptions& options);
   [[nodiscard]] const BandPlannerSettings& settings() const { return settings_; }
 
  private:
   PlanResult fail(PlanResult result, Status status);
+  // One solve of the bound problem behind the guard: a throw, a term's fault or a status that
+  // says failure becomes a Status naming the solver; a success with a non-finite cost is a
+  // numerical failure. kInfeasible is left to the caller (`solved` says so).
+  Status run_solver(const SolveOptions& options, SolveResult& solved);
   Status build_problem(const PlanRequest& request, double multiplier);  // prepare terms, bind
   void update_human_bands(const PlanRequest& request);                  // after the robot band is set
   // Cuts the global path at the look-ahead distance into `out`; returns the length of the global

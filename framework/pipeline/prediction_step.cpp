@@ -3,10 +3,21 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "framework/plugin_host/guard.hpp"
 
 namespace hanav::framework {
+
+namespace {
+
+bool finite_path(const std::vector<TimedPose>& path) {
+  return std::all_of(path.begin(), path.end(), [](const TimedPose& p) {
+    return std::isfinite(p.pose.x) && std::isfinite(p.pose.y) && std::isfinite(p.pose.theta) && std::isfinite(p.t);
+  });
+}
+
+}  // namespace
 
 void HistoryBuffer::record(const WorldSnapshot& world) {
   for (const HumanTrack& h : world.humans) {
@@ -68,6 +79,7 @@ Status PredictionStep::run(const WorldSnapshot& world, std::span<const Predictor
     g->ids.push_back(id);
     g->slots.push_back(i);
   }
+  Status fault = Status::ok();
   for (Group& g : groups_) {
     if (g.ids.empty()) continue;
     PredictionRequest request;
@@ -80,14 +92,26 @@ Status PredictionStep::run(const WorldSnapshot& world, std::span<const Predictor
     request.dt_s = set_->dt_s;
     request.history = history_.view();
     request.beliefs = &beliefs_;
-    const Status s = guarded("predictor", [&] { return g.predictor->predict(request, g.out); });
+    const Status s = guarded(g.id, [&] { return g.predictor->predict(request, g.out); });
+    if (s.code() == StatusCode::kInternal) {
+      // It threw: what it left in its output is not a prediction. A fault, not a human it cannot serve.
+      if (fault) fault = Status::internal(fmt::format("predictor '{}': {}", g.id, s.message()));
+      continue;
+    }
     if (!s && first) first = Status(s.code(), fmt::format("predictor '{}': {}", g.id, s.message()));
     for (std::size_t k = 0; k < g.ids.size() && k < g.out.size(); ++k) {
       if (g.out[k].human_id != g.ids[k]) continue;  // a predictor that broke the order: ignored
+      if (!finite_path(g.out[k].path)) {
+        if (fault) {
+          fault = Status::internal(
+              fmt::format("predictor '{}': the prediction of human {} is not finite (NaN or infinity)", g.id, g.ids[k]));
+        }
+        continue;
+      }
       predictions_[g.slots[k]].path.assign(g.out[k].path.begin(), g.out[k].path.end());
     }
   }
-  return first;
+  return fault ? first : fault;
 }
 
 }  // namespace hanav::framework

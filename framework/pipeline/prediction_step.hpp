@@ -5,8 +5,10 @@
 //
 // Each predictor used this cycle is called once with all of its humans; the predictions are
 // returned in the order of the world's tracks. A predictor that fails for a human leaves that
-// human's path empty (and so no band); the others go on. The goal posteriors that goal-inferring
-// predictors append are collected for the cycle's output.
+// human's path empty (and so no band); the others go on. A predictor that throws or predicts NaN
+// or infinity is a fault (kInternal, naming it): its output is dropped and the runner fails the
+// cycle (a zero command), since planning as if its humans stood nowhere is not safe. The goal
+// posteriors that goal-inferring predictors append are collected for the cycle's output.
 #pragma once
 
 #include <map>
@@ -47,8 +49,9 @@ class PredictionStep {
   // used for humans without an assignment (empty: the set's default).
   PredictionStep(PredictorSet* set, std::string default_id);
 
-  // Records the world's tracks, then predicts every tracked human. Returns the first failure of a
-  // predictor (naming it) or ok; the predictions are valid either way.
+  // Records the world's tracks, then predicts every tracked human. Returns the first fault
+  // (kInternal), else the first failure of a predictor (naming it), else ok; the predictions are
+  // valid either way (a faulty predictor's humans have empty paths).
   Status run(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments, const PredictionContext& context);
 
   [[nodiscard]] const std::vector<HumanPrediction>& predictions() const { return predictions_; }

@@ -98,13 +98,15 @@ Status PipelineRunner::plan_global(const WorldSnapshot& world) {
   return Status::ok();
 }
 
-void PipelineRunner::predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments) {
+Status PipelineRunner::predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments) {
   PredictionContext context;
   context.costmap = predict_costmap_ != nullptr ? &predict_costmap_->costmap() : nullptr;
   context.planner = predict_planner_;
   context.robot_plan = trajectory_.empty() ? nullptr : &trajectory_;
-  // A human the predictor cannot serve gets an empty path (and so no band); the others go on.
-  prediction_->run(world, assignments, context);
+  // A human the predictor cannot serve gets an empty path (and so no band); the others go on. A
+  // predictor's fault (it threw, or predicted NaN) fails the cycle.
+  const Status s = prediction_->run(world, assignments, context);
+  return s.code() == StatusCode::kInternal ? s : Status::ok();
 }
 
 const WorldSnapshot& PipelineRunner::poll_sources(const WorldSnapshot& world) {
@@ -171,6 +173,7 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
       need_plan_ = true;
       trajectory_.clear();
       human_trajectories_.clear();
+      result.no_global_path = s.code() == StatusCode::kNoSolution;
       return finish(Status(s.code(), "global planner: " + s.message()));
     }
   }
@@ -184,7 +187,11 @@ CycleResult PipelineRunner::cycle(const WorldSnapshot& input) {
     request.banded_humans = &decision.banded_humans;
     request.mode = decision.mode;
   }
-  predict(world, decision.predictors);
+  if (Status s = predict(world, decision.predictors); !s) {
+    trajectory_.clear();
+    human_trajectories_.clear();
+    return finish(std::move(s));
+  }
   request.predictions = prediction_->predictions();
   optim::PlanResult plan = band_planner_->plan(request);
   result.solver_iterations = plan.solver_iterations;

@@ -35,6 +35,7 @@ struct CycleResult {
   Status status;
   PlanningMode mode = PlanningMode::kSingleBand;
   bool goal_reached = false;
+  bool no_global_path = false;           // the global planner found no path to the goal (kNoSolution)
   int solver_iterations = 0;
   double cycle_ms = 0.0;                 // wall time of the cycle before the sinks
   double sink_ms = 0.0;                  // wall time of the sinks' consume (publishing, logging)
@@ -80,7 +81,7 @@ class PipelineRunner {
   const WorldSnapshot& poll_sources(const WorldSnapshot& world);
   Status update_costmaps(const WorldSnapshot& world);
   Status plan_global(const WorldSnapshot& world);
-  void predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
+  Status predict(const WorldSnapshot& world, std::span<const PredictorAssignment> assignments);
   // The cycle output to every sink; returns the sinks' wall time (ms).
   double publish(const WorldSnapshot& world, const CycleResult& result);
 

@@ -28,6 +28,7 @@ inline constexpr double kMaxCoordinate = 1e6;         // m, every point, pose an
 inline constexpr double kMinSimDt = 1e-4;             // s
 inline constexpr double kMaxTimeout = 7 * 86400.0;    // s of simulated time: a week
 inline constexpr std::int64_t kMaxSteps = 2'000'000;  // run.timeout / run.sim_dt
+inline constexpr int kMaxHumans = 1000;               // listed + crowd humans of a scenario
 
 struct Wall {
   Point2D from;

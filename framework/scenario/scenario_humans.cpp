@@ -147,7 +147,7 @@ bool parse_crowd(const YAML::Node& c, const Fields& fields, const PluginRegistry
   const std::size_t before = ctx.diagnostics->size();
   if (const auto v = c["count"]) {
     std::int64_t count = 0;
-    if (fields.integer(v, "crowd.count", 0, 1000, count)) out.count = static_cast<int>(count);
+    if (fields.integer(v, "crowd.count", 0, kMaxHumans, count)) out.count = static_cast<int>(count);
   }
   if (const auto v = c["region"]) {
     if (fields.corners(v, "crowd.region", out.region_min, out.region_max)) {

@@ -71,6 +71,13 @@ class ScenarioValidator {
       Crowd crowd;
       if (detail::parse_crowd(v, fields_, registry_, crowd)) s_.crowd = std::move(crowd);
     }
+    if (const std::size_t crowd = s_.crowd ? static_cast<std::size_t>(s_.crowd->count) : 0;
+        s_.humans.size() + crowd > static_cast<std::size_t>(kMaxHumans)) {
+      const YAML::Node where = root["humans"] ? root["humans"] : root["crowd"]["count"];
+      ctx_.error(where, root["humans"] ? "humans" : "crowd.count",
+                 fmt::format("{} listed and {} crowd humans: at most {} simulated humans in all", s_.humans.size(), crowd,
+                             kMaxHumans));
+    }
     if (const auto v = root["replay"]) {
       Replay replay;
       if (detail::parse_replay(v, fields_, registry_, replay, replay_persons_)) s_.replay = std::move(replay);

@@ -126,20 +126,22 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
                                        sc.run.timeout, dt, scenario::kMaxSteps));
   }
   std::string fault;
-  std::optional<double> no_path_since;  // the global planner has found no path since then
+  double no_path_since = -1.0;  // >= 0: the global planner has found no path since then
   std::string no_path_message;
   bool in_plugin_fault = false;
   bool in_sink_fault = false;
   log.end = EpisodeEnd::kTimeout;
   log.end_reason = fmt::format("timeout after {:.1f} s", sc.run.timeout);
   const RobotState far_away{{1e6, 1e6, 0.0}, {}, 0.0};
+  double next_sample = 0.0;
+  if (request.on_sample && !(request.sample_every_s > 0.0)) return Status::invalid("sample_every_s must be positive");
 
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;
     while (next_goal_change < sc.robot.goal_changes.size() && sc.robot.goal_changes[next_goal_change].at <= t + 1e-9) {
       goal = sc.robot.goal_changes[next_goal_change++].goal;
       log.goal = goal;
-      no_path_since.reset();  // a new goal may be reachable
+      no_path_since = -1.0;  // a new goal may be reachable
       runner->set_goal(goal);
     }
     humans.update_presence(t);
@@ -185,11 +187,12 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         // An unreachable goal: the global planner finds no path. An event when it starts, and the
         // end reason says so if the run times out that way (issue #12: it only said "timeout").
-        const bool no_path =
-            cycle.status.code() == StatusCode::kNoSolution && cycle.status.message().starts_with("global planner:");
-        // A plugin that threw in a hot call (kInternal: the guard's status names it), and a sink
-        // that failed: an event when it starts, so the run's events say who and when.
-        const bool plugin_fault = cycle.status.code() == StatusCode::kInternal;
+        const bool no_path = cycle.no_global_path;
+        // A plugin that threw in a hot call (kInternal: the guard's status names it) or a solver
+        // that failed numerically, and a sink that failed: an event when it starts, so the run's
+        // events say who and when.
+        const bool plugin_fault =
+            cycle.status.code() == StatusCode::kInternal || cycle.status.code() == StatusCode::kNumericalFailure;
         if (plugin_fault && !in_plugin_fault) log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         in_plugin_fault = plugin_fault;
         const bool sink_fault = !runner->sink_report().empty();
@@ -197,12 +200,12 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
           log.planner_events.push_back({t, StatusCode::kInternal, "sink " + runner->sink_report()});
         }
         in_sink_fault = sink_fault;
-        if (no_path && !no_path_since) {
+        if (no_path && no_path_since < 0.0) {
           no_path_since = t;
           no_path_message = cycle.status.message();
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         } else if (!no_path) {  // any other outcome: no claim that the goal is unreachable
-          no_path_since.reset();
+          no_path_since = -1.0;
         }
         guarded("driver", [&] { return driver->send(command, t); });
       }
@@ -218,6 +221,10 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
       log.humans.push_back({h.id, h.pose.x, h.pose.y, h.velocity.vx, h.velocity.vy, h.pose.theta, h.radius});
     sample.human_count = static_cast<std::uint32_t>(log.humans.size()) - sample.human_begin;
     log.steps.push_back(sample);
+    if (request.on_sample && t + 1e-9 >= next_sample) {
+      request.on_sample(t, log);
+      next_sample += request.sample_every_s;
+    }
 
     if (request.robot_present && at_goal(robot.pose, goal, log.xy_goal_tolerance, log.yaw_goal_tolerance) &&
         next_goal_change >= sc.robot.goal_changes.size()) {
@@ -234,9 +241,9 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
     }
     if (k >= steps) {
       log.end_time = t;
-      if (no_path_since) {
+      if (no_path_since >= 0.0) {
         log.end_reason = fmt::format("timeout after {:.1f} s: no path to the goal since {:.2f} s ({})", sc.run.timeout,
-                                     *no_path_since, no_path_message);
+                                     no_path_since, no_path_message);
       }
       break;
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "framework/config/pipeline.hpp"
@@ -34,6 +35,11 @@ struct EpisodeRequest {
   const PluginRegistry* registry = nullptr;
   std::uint64_t seed = 1;
   bool robot_present = true;                // false: the humans alone (for human_delay)
+  // Called after the steps at 0, sample_every_s, 2 sample_every_s, ... of simulated time with the
+  // log so far (`hanav soak` samples memory there and drops the rows of the window: the episode only
+  // appends to steps, humans, cycles, plan_knots and beliefs). Empty: not called.
+  std::function<void(double t, EpisodeLog& log)> on_sample;
+  double sample_every_s = 60.0;
 };
 
 // Runs the episode to its end (goal, timeout, or a fault) and fills `log`. A non-ok status means

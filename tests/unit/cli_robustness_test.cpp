@@ -2,11 +2,17 @@
 // would give exit code -1 here), a located error instead, and the work bounded; and plugins that
 // throw in hot calls (fault injection).
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -18,6 +24,7 @@ namespace {
 using hanav::testing::run_hanav;
 const std::string kSource = HANAV_SOURCE_DIR;
 const std::string kOpenSpace = kSource + "/configs/scenarios/open_space.yaml";
+const std::string kCohan = kSource + "/configs/pipelines/cohan.yaml";
 
 fs::path folder(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("cli_robust_" + name);
@@ -77,6 +84,18 @@ TEST(Robustness, RunLengthsAreBoundedAtValidation) {
   const fs::path ok = write(dir, "ok.yaml", scenario("", "  sim_dt: 0.001\n  timeout: 2000\n"));
   const auto r = run_hanav("validate " + ok.string());
   EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+TEST(Robustness, MoreHumansThanTheLimitAreRefusedAtValidation) {
+  const fs::path dir = folder("humans");
+  const std::string humans =
+      "humans:\n  - {id: 1, model: social_force, start: [5.0, 1.0, 0.0], goal: [5.0, 3.0, 0.0]}\n"
+      "crowd:\n  count: 1000\n  model: social_force\n  region: [[0.5, 0.5], [9.5, 3.5]]\n";
+  const fs::path file = write(dir, "s.yaml", scenario("", "") + humans);
+  const auto r = run_hanav("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("1 listed and 1000 crowd humans: at most 1000 simulated humans in all"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s.yaml:"), std::string::npos) << "located: " << r.out;
 }
 
 TEST(Robustness, HugeCoordinatesAreRefusedWithTheirKey) {
@@ -142,37 +161,51 @@ std::string last_step(const fs::path& out) {
   return text.substr(text.rfind('\n', end) + 1, end - text.rfind('\n', end));
 }
 
-// Fault injection (issue #12): a plugin that throws in a hot call - a layer's update, a term's
-// evaluate, a sink's consume, a human model's step (tests/fixtures/plugins/faulty_plugin.cpp) -
-// gives a status naming it, in the run's events; the planner's faults give a zero command and the
-// run goes on; a sink's leaves the command alone; a human model's ends the run cleanly.
+// Fault injection (issue #12): a plugin that fails in a hot call - a layer's update, a term's
+// evaluate, a solver's solve and a predictor's predict (a throw or NaN), a sink's consume, a human
+// model's step (tests/fixtures/plugins/faulty_plugin.cpp) - gives a status naming it, in the run's
+// events; the planner's faults give a zero command and the run goes on; a sink's leaves the command
+// alone; a human model's ends the run cleanly.
 struct Fault {
   std::string set;
-  std::string named;   // what the event says
-  bool robot_stops;    // the commands after it are zero
-  std::string ended;   // the end reason starts so
+  std::string pipeline;  // empty: the scenario's
+  std::string named;     // what the event says
+  bool robot_stops;      // the commands after it are zero
+  std::string ended;     // the end reason starts so
 };
 
-TEST(Robustness, APluginThatThrowsInAHotCallIsNamedAndTheRunGoesOnOrEndsCleanly) {
+TEST(Robustness, APluginThatFailsInAHotCallIsNamedAndTheRunGoesOnOrEndsCleanly) {
   const std::string faulty = std::string(HANAV_FIXTURE_PLUGIN_DIR) + "/faulty";
   for (const Fault& f : {
-           Fault{"pipeline.nodes.local_costmap.layers.1={plugin: faulty_layer, params: {throw_after: 30}}",
+           Fault{"pipeline.nodes.local_costmap.layers.1={plugin: faulty_layer, params: {throw_after: 30}}", "",
                  "plugin 'nodes.local_costmap.layers.1' threw an exception: update_costs exploded on purpose", true,
                  "timeout"},
-           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 100}}",
+           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 100}}", "",
                  "band planner: term 'nodes.local_planner.terms.6' threw an exception: evaluate exploded on purpose", true,
                  "timeout"},
-           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 10, throw_in: signature}}",
+           Fault{"pipeline.nodes.local_planner.terms.6={plugin: faulty_term, params: {throw_after: 10, throw_in: signature}}", "",
                  "'nodes.local_planner.terms.6' threw an exception: signature exploded on purpose",
                  true, "timeout"},
-           Fault{"pipeline.nodes.boom={kind: sink, plugin: faulty_sink, params: {throw_after: 5}}",
+           Fault{"pipeline.nodes.boom={kind: sink, plugin: faulty_sink, params: {throw_after: 5}}", "",
                  "sink boom: plugin 'boom' threw an exception: consume exploded on purpose", false, "goal_reached"},
            Fault{"humans.0={id: 1, model: faulty_human, start: [13.0, 6.4, 3.14159], goal: [2.0, 6.4, 3.14159], params: "
                  "{throw_after: 20}}",
-                 "plugin 'faulty_human' threw an exception: step exploded on purpose", false, "simulator_fault"},
+                 "", "plugin 'faulty_human' threw an exception: step exploded on purpose", false, "simulator_fault"},
+           Fault{"pipeline.nodes.local_planner.solver={plugin: faulty_solver, params: {throw_after: 20}}", "",
+                 "band planner: plugin 'faulty_solver' threw an exception: solve exploded on purpose", true, "timeout"},
+           Fault{"pipeline.nodes.local_planner.solver={plugin: faulty_solver, params: {throw_after: 20, fault: nan}}", "",
+                 "band planner: solver 'faulty_solver' left NaN or infinity in the band", true, "timeout"},
+           Fault{"pipeline.nodes.predictions.predictors.velocity={plugin: faulty_predictor, params: {throw_after: 20}}",
+                 kCohan, "predictor 'velocity': plugin 'velocity' threw an exception: predict exploded on purpose", true,
+                 "timeout"},
+           Fault{"pipeline.nodes.predictions.predictors.velocity={plugin: faulty_predictor, params: {throw_after: 20, "
+                 "fault: nan}}",
+                 kCohan, "predictor 'velocity': the prediction of human 1 is not finite (NaN or infinity)", true, "timeout"},
        }) {
     const fs::path out = folder("fault");
-    const auto r = run_hanav("--plugin-path " + faulty + " run " + kOpenSpace + " --set '" + f.set + "' --out " + out.string());
+    const std::string pipeline = f.pipeline.empty() ? "" : " --pipeline " + f.pipeline;
+    const auto r = run_hanav("--plugin-path " + faulty + " run " + kOpenSpace + pipeline + " --set '" + f.set + "' --out " +
+                             out.string());
     EXPECT_GE(r.exit_code, 0) << "crashed: " << f.set << "\n" << r.out;
     EXPECT_LE(r.exit_code, 1) << f.set << "\n" << r.out;
     const std::string events = read_text(out / "events.csv");
@@ -186,6 +219,69 @@ TEST(Robustness, APluginThatThrowsInAHotCallIsNamedAndTheRunGoesOnOrEndsCleanly)
       EXPECT_EQ(cols[7] + cols[8] + cols[9], "0.0000000.0000000.000000") << last_step(out);
     }
   }
+}
+
+// Clean exits (issue #12): a run stopped by SIGINT, SIGTERM or SIGHUP removes its scratch folder
+// (the scenario's rasterised map, $TMPDIR/hanav-PID) and dies of the signal, as a shell expects.
+TEST(Robustness, ASignalledRunRemovesItsScratchFolder) {
+  const std::string faulty = std::string(HANAV_FIXTURE_PLUGIN_DIR) + "/faulty";
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    const fs::path tmp = folder("signal_" + std::to_string(sig));
+    // Everything the child needs is built before fork.
+    std::vector<std::string> args = {HANAV_BINARY, "--plugin-path", faulty, "run", kOpenSpace, "--set",
+                                     "pipeline.nodes.slow={kind: sink, plugin: slow_sink, params: {sleep_ms: 50}}"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> env = {"TMPDIR=" + tmp.string()};
+    for (char** e = environ; *e != nullptr; ++e)
+      if (std::string(*e).rfind("TMPDIR=", 0) != 0) env.emplace_back(*e);
+    std::vector<char*> envp;
+    for (std::string& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::dup2(devnull, 1);
+      ::dup2(devnull, 2);
+      ::execve(argv[0], argv.data(), envp.data());
+      ::_exit(127);
+    }
+    ::close(devnull);
+    const fs::path scratch = tmp / ("hanav-" + std::to_string(pid));
+    const fs::path map = scratch / "open_space_map.yaml";
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!fs::exists(map) && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    EXPECT_TRUE(fs::exists(map)) << "the run wrote no map into " << scratch;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // in the episode loop (each cycle sleeps 50 ms)
+    ::kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig << ", wait status " << status;
+    EXPECT_FALSE(fs::exists(scratch)) << "signal " << sig << " left " << scratch;
+  }
+}
+
+// The soak (issue #12) finds a leak (a sink that keeps 64 KiB of every cycle: about 19 MiB per
+// 30 s at 10 Hz) and a run that ends before its duration (a human model that throws).
+TEST(Robustness, TheSoakFindsALeakAndARunThatEndsEarly) {
+  const std::string faulty = std::string(HANAV_FIXTURE_PLUGIN_DIR) + "/faulty";
+  const auto leak = run_hanav("--plugin-path " + faulty + " soak " + kOpenSpace +
+                              " --duration 120 --every 20 --warmup 40 --leg 30 --set 'pipeline.nodes.leak={kind: sink, plugin: "
+                              "leaky_sink, params: {leak_kib: 64}}' 2>/dev/null");
+  EXPECT_EQ(leak.exit_code, 1) << leak.out;
+  EXPECT_NE(leak.out.find("FAILED: memory grew after the warm-up"), std::string::npos) << leak.out;
+  EXPECT_NE(leak.out.find("| 120 |"), std::string::npos) << "a row per sample up to the end: " << leak.out;
+  const auto fault = run_hanav("--plugin-path " + faulty + " soak " + kOpenSpace +
+                               " --duration 120 --every 20 --warmup 40 --set 'humans.0={id: 1, model: faulty_human, start: "
+                               "[13.0, 6.4, 3.14159], goal: [2.0, 6.4, 3.14159], params: {throw_after: 500}}' 2>/dev/null");
+  EXPECT_EQ(fault.exit_code, 1) << fault.out;
+  EXPECT_NE(fault.out.find("FAILED: the run ended before its duration"), std::string::npos) << fault.out;
+  // Healthy and short: flat memory, exit 0.
+  const auto ok = run_hanav("soak " + kOpenSpace + " --duration 120 --every 20 --warmup 40 --leg 30 2>/dev/null");
+  EXPECT_EQ(ok.exit_code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("\nok\n"), std::string::npos) << ok.out;
 }
 
 }  // namespace

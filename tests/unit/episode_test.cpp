@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "framework/app/scenario_runs.hpp"
+#include "framework/app/scratch_dir.hpp"
 #include "framework/plugin_host/plugin_registry.hpp"
 
 namespace hanav::framework {

@@ -335,3 +335,34 @@ nodes:
   EXPECT_FALSE(validate(text));
   EXPECT_GE(diagnostics_.size(), 4u) << diagnostics_.format();
 }
+
+// Bounded work (issue #12): the graph sort is linear, so a long chain declared backwards sorts
+// into dependency order; more than kMaxPipelineItems nodes or layers is a located error.
+TEST_F(PipelineValidation, ALongChainDeclaredBackwardsIsSortedIntoDependencyOrder) {
+  const int n = static_cast<int>(hf::kMaxPipelineItems);
+  std::string text = "hanav_pipeline: 1\nname: x\nrobot: {profile: test_bot}\nnodes:\n";
+  for (int i = 0; i < n; ++i) {
+    text += "  n" + std::to_string(i) + ": {plugin: log" + (i + 1 < n ? ", inputs: {x: n" + std::to_string(i + 1) + "}" : "") + "}\n";
+  }
+  const auto spec = validate(text);
+  ASSERT_TRUE(spec) << diagnostics_.format();
+  ASSERT_EQ(spec->order.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) EXPECT_EQ(spec->order[static_cast<std::size_t>(i)], "n" + std::to_string(n - 1 - i));
+}
+
+TEST_F(PipelineValidation, TooManyNodesOrLayersIsALocatedError) {
+  const int n = static_cast<int>(hf::kMaxPipelineItems) + 1;
+  std::string nodes = "hanav_pipeline: 1\nname: x\nrobot: {profile: test_bot}\nnodes:\n";
+  for (int i = 0; i < n; ++i) nodes += "  n" + std::to_string(i) + ": {plugin: log}\n";
+  EXPECT_FALSE(validate(nodes));
+  EXPECT_TRUE(has(5, "nodes", "257 nodes: at most 256 are allowed"));
+  std::string layers = "hanav_pipeline: 1\nname: x\nrobot: {profile: test_bot}\nnodes:\n  map:\n    kind: costmap\n    layers:\n";
+  for (int i = 0; i < n; ++i) layers += "      - {plugin: grid}\n";
+  EXPECT_FALSE(validate(layers));
+  EXPECT_TRUE(has(8, "nodes.map.layers", "257 layers: at most 256 are allowed"));
+}
+
+TEST_F(PipelineValidation, ANodeIdDeclaredTwiceIsALocatedError) {
+  EXPECT_FALSE(validate("hanav_pipeline: 1\nname: x\nrobot: {profile: test_bot}\nnodes:\n  a: {plugin: log}\n  a: {plugin: log}\n"));
+  EXPECT_TRUE(has(6, "nodes.a", "node id 'a' is declared twice"));
+}
