@@ -10,12 +10,17 @@
 //
 // Distances come from a two-pass 8-neighbour chamfer transform (steps 1 and sqrt 2 cells;
 // Borgefors 1986, "Distance transformations in digital images"), within 8 % of Euclidean.
-// Cost: O(cells) once per map (a few ms for 300 000 cells); keeps one byte per cell (a float per cell
-// while building); rebuilt only when the static map changes (other geometry or storage). Cold:
-// allocates when (re)built.
+// Cost: O(cells) once per map and body (a few ms for 300 000 cells). Shared: every human of a
+// process with the same map (storage and geometry), radius, clearance and wall cost plans on one
+// immutable copy (issue #12: 200 humans built 200 maps, 17 % of a run and most of its memory).
+// Stamping an agent in (a detour) writes into one scratch copy per thread, which restore() puts
+// back: stamp, plan, restore, before another human of the thread stamps. Rebuilt only when
+// the static map changes (other geometry or storage). Cold: allocates when (re)built. The cache is
+// guarded by a mutex, so humans of episodes in several threads share it safely.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -25,20 +30,29 @@ namespace hanav::plugins::human_models {
 
 class ClearanceMap {
  public:
-  // Rebuilds from `map` unless it was built from the same map (geometry and cell storage).
+  // Takes the shared map of `map` and these settings, building it if no human holds it yet;
+  // nothing when it already has it.
   void update(const Costmap& map, double radius, double clearance, int wall_cost);
-  [[nodiscard]] const Costmap& costmap() const { return costmap_; }
-  [[nodiscard]] bool built() const { return source_ != nullptr; }
+  [[nodiscard]] const Costmap& costmap() const { return stamped_.empty() ? *base_ : *scratch_; }
+  [[nodiscard]] bool built() const { return base_ != nullptr; }
   // Marks the cells whose centre lies within `radius` of (x, y) lethal (an agent in the way, for one
-  // plan) until restore() puts them back. Allocates only when the disc outgrows earlier ones.
+  // plan) until restore() puts them back. Allocates only when the disc outgrows earlier ones (and
+  // the thread's scratch copy when it was last made of another map).
   void stamp_disc(double x, double y, double radius);
   void restore();
 
  private:
+  std::shared_ptr<const Costmap> base_;
+  Costmap* scratch_ = nullptr;  // the thread's scratch copy of *base_ while stamped_ is not empty
   std::vector<std::pair<std::size_t, std::uint8_t>> stamped_;
-  Costmap costmap_;
-  const std::uint8_t* source_ = nullptr;
+  const std::uint8_t* source_ = nullptr;  // what base_ was taken for
   GridGeometry source_geometry_;
+  double radius_ = 0.0;
+  double clearance_ = 0.0;
+  int wall_cost_ = 0;
 };
+
+// The clearance map of `map` (exposed for tests): built, or shared with whoever holds it.
+std::shared_ptr<const Costmap> shared_clearance(const Costmap& map, double radius, double clearance, int wall_cost);
 
 }  // namespace hanav::plugins::human_models

@@ -14,21 +14,26 @@ ConflictAwareModel::Blocker ConflictAwareModel::find_blocker(const HumanWorldVie
                                                              const HumanTrack& self) const {
   Blocker best;
   const Vector2 x = position_of(self.pose);
-  const auto consider = [&](bool robot, int id, Vector2 centre, Vector2 velocity, double radius) {
+  // The tests from the cheapest to the dearest (the line of sight walks the map; issue #12's profile
+  // of 200 humans): all must hold, so their order does not change who is found.
+  const auto consider = [&](bool robot, int id, Vector2 centre, Vector2 velocity, double radius, auto&& visible) {
     const double distance = (centre - x).norm();
     if (best.found && distance >= best.distance) return;
     if (tracking_.first_contact(centre, self.radius + radius + corridor_margin_, look_ahead_) < 0.0) return;
+    if (!visible()) return;
     best = {true, robot, id, centre, velocity, radius, distance};
   };
   if (robot_aware_) {
-    consider(true, -1, position_of(world.robot.pose), human_models::robot_map_velocity(world.robot),
-             world.robot_radius);
+    consider(true, -1, position_of(world.robot.pose), human_models::robot_map_velocity(world.robot), world.robot_radius,
+             [] { return true; });  // remembered for forget_after s: no sight needed
   }
+  const int wall_cost = walker_.parameters().wall_cost;
   for (const HumanTrack& other : world.humans) {
     if (other.id == self.id) continue;
     const Vector2 centre = position_of(other.pose);
-    if (!perceives(world, self, centre)) continue;
-    consider(false, other.id, centre, {other.velocity.vx, other.velocity.vy}, other.radius);
+    if (!human_models::in_field_of_view(x, self.pose.theta, centre, field_of_view_, vision_range_)) continue;
+    consider(false, other.id, centre, {other.velocity.vx, other.velocity.vy}, other.radius,
+             [&] { return human_models::line_of_sight(world.map, x, centre, wall_cost); });
   }
   return best;
 }

@@ -123,4 +123,39 @@ TEST(ClearanceMap, RebuiltForAnotherMap) {
   EXPECT_EQ(clearance.costmap().at(1, 1), hanav::cost::kInscribed);
 }
 
+// Issue #12: humans with the same map and body share one clearance map; a stamp (a detour's
+// blocker) is seen only by the human that made it and is gone after restore().
+TEST(ClearanceMap, HumansShareOneMapAndStampOnlyTheirOwnView) {
+  hanav::Costmap map = hanav::testing::open_map(4, 2, 0.1);
+  ClearanceMap a;
+  ClearanceMap b;
+  a.update(map, 0.3, 0.5, hanav::cost::kLethal);
+  b.update(map, 0.3, 0.5, hanav::cost::kLethal);
+  EXPECT_EQ(&a.costmap(), &b.costmap()) << "one map for both";
+  ClearanceMap wider;
+  wider.update(map, 0.4, 0.5, hanav::cost::kLethal);
+  EXPECT_NE(&wider.costmap(), &a.costmap()) << "another radius, another map";
+  a.stamp_disc(2.0, 1.0, 0.2);
+  EXPECT_EQ(a.costmap().at(20, 10), hanav::cost::kLethal);
+  EXPECT_EQ(b.costmap().at(20, 10), 0) << "the stamp is a's alone";
+  a.restore();
+  EXPECT_EQ(&a.costmap(), &b.costmap());
+  EXPECT_EQ(a.costmap().at(20, 10), 0);
+  a.stamp_disc(2.0, 1.0, 0.2);  // the thread's scratch copy is reused, and equals the map again
+  EXPECT_EQ(a.costmap().at(20, 10), hanav::cost::kLethal);
+  EXPECT_EQ(a.costmap().at(30, 10), 0);
+  a.restore();
+}
+
+TEST(ClearanceMap, AMapMadeAfterAnotherIsNeverTakenForIt) {
+  // Maps made one after another (scenarios in one process) may get the same address.
+  for (int round = 0; round < 4; ++round) {
+    hanav::Costmap map = hanav::testing::open_map(2, 2, 0.1);
+    if (round % 2 == 1) map.set(0, 0, hanav::cost::kLethal);
+    ClearanceMap clearance;
+    clearance.update(map, 0.3, 0.5, hanav::cost::kLethal);
+    EXPECT_EQ(clearance.costmap().at(1, 1), round % 2 == 1 ? hanav::cost::kInscribed : 0) << "round " << round;
+  }
+}
+
 }  // namespace
