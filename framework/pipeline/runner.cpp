@@ -11,7 +11,7 @@
 namespace hanav::framework {
 
 Status PipelineRunner::create(Pipeline& pipeline, RunnerSettings settings, std::unique_ptr<PipelineRunner>& out) {
-  std::unique_ptr<PipelineRunner> r(new PipelineRunner(pipeline, settings));
+  std::unique_ptr<PipelineRunner> r(new PipelineRunner(settings));
   const PipelineSpec& spec = pipeline.spec();
   const std::string band_id = pipeline.first_node(NodeKind::kBandPlanner);
   if (band_id.empty()) return Status::invalid(fmt::format("{}: the pipeline has no band_planner node to drive the robot", spec.file.string()));

@@ -76,7 +76,7 @@ class PipelineRunner {
   [[nodiscard]] const std::string& sink_report() const { return sink_report_; }
 
  private:
-  PipelineRunner(Pipeline& pipeline, RunnerSettings settings) : pipeline_(pipeline), settings_(settings) {}
+  explicit PipelineRunner(RunnerSettings settings) : settings_(settings) {}
   // `world`, or a copy that every source has filled in.
   const WorldSnapshot& poll_sources(const WorldSnapshot& world);
   Status update_costmaps(const WorldSnapshot& world);
@@ -85,7 +85,6 @@ class PipelineRunner {
   // The cycle output to every sink; returns the sinks' wall time (ms).
   double publish(const WorldSnapshot& world, const CycleResult& result);
 
-  Pipeline& pipeline_;
   RunnerSettings settings_;
   std::vector<LayeredCostmap*> costmaps_;  // every costmap node, topological order
   std::vector<std::string> costmap_ids_;   // their node ids

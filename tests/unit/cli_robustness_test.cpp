@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -282,6 +283,26 @@ TEST(Robustness, TheSoakFindsALeakAndARunThatEndsEarly) {
   const auto ok = run_hanav("soak " + kOpenSpace + " --duration 120 --every 20 --warmup 40 --leg 30 2>/dev/null");
   EXPECT_EQ(ok.exit_code, 0) << ok.out;
   EXPECT_NE(ok.out.find("\nok\n"), std::string::npos) << ok.out;
+}
+
+// A planner overrun (issue #12): `hanav live` with a sink that takes 150 ms of a 100 ms period
+// counts the missed deadlines, skips the missed periods rather than running them late, and still
+// drives the simulated base to its goal and stops cleanly.
+TEST(Robustness, PlannerOverrunsAreCountedAndTheLiveRunGoesOn) {
+  const std::string faulty = std::string(HANAV_FIXTURE_PLUGIN_DIR) + "/faulty";
+  const auto r = run_hanav("--plugin-path " + faulty + " live " + kCohan +
+                           " --start 1.5 2.0 0 --goal 2.5 2.0 0 --stop-at-goal --duration 60 --json "
+                           "--set 'nodes.slow={kind: sink, plugin: slow_sink, params: {sleep_ms: 150}}' 2>/dev/null");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"end\":\"goal reached\""), std::string::npos) << r.out;
+  const std::size_t at = r.out.find("\"overruns\":");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const long overruns = std::strtol(r.out.c_str() + at + 11, nullptr, 10);
+  const std::size_t c = r.out.find("\"cycles\":");
+  ASSERT_NE(c, std::string::npos) << r.out;
+  const long cycles = std::strtol(r.out.c_str() + c + 9, nullptr, 10);
+  EXPECT_GT(cycles, 0) << r.out;
+  EXPECT_GE(overruns, cycles) << "every 150 ms cycle misses its 100 ms deadline: " << r.out;
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ TEST(TimeHistogram, EndsAndEmpty) {
   TimeHistogram s;
   s.add(20000.0);  // 20 s: inside the last regular bin, not the overflow one
   s.add(20000.0);
+  s.add(1e9);  // in the overflow bin: were 20 s there too, the median would be clamped to 1e9
   EXPECT_NEAR(s.percentile(0.5), 20000.0, 0.0026 * 20000.0);
 }
 
