@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -13,6 +15,37 @@
 #include "framework/core/log.hpp"
 
 using hanav::framework::app::GlobalOptions;
+
+namespace {
+
+// CLI numbers checked in our words (issue #12): "--duration: must be a number from 1 to 604800,
+// got 'abc'"; CLI11's own checks said "Value abc not in range 1.000000 to 604800.000000".
+CLI::Validator number_in(double lo, double hi, bool whole = false) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const char* kind = whole ? "a whole number" : "a number";
+        const std::string range = std::isfinite(lo) ? fmt::format(" from {:g} to {:g}", lo, hi) : std::string();
+        double value = 0.0;
+        bool parsed = false;
+        if (whole) {
+          long long n = 0;
+          const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+          parsed = ec == std::errc() && end == text.data() + text.size();
+          value = static_cast<double>(n);
+        } else {
+          char* end = nullptr;
+          value = std::strtod(text.c_str(), &end);
+          parsed = !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
+        }
+        if (!parsed || value < lo || value > hi) return fmt::format("must be {}{}, got '{}'", kind, range, text);
+        return std::string();
+      },
+      whole ? "INT" : "NUMBER");
+}
+
+const double kAny = std::numeric_limits<double>::infinity();
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hanav: human-aware robot navigation (CoHAN re-created as plugins)", "hanav"};
@@ -36,8 +69,8 @@ int main(int argc, char** argv) {
   hanav::framework::app::PlanOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "build a pipeline's costmap and global planner, plan one path, draw it");
   plan_cmd->add_option("pipeline", plan.pipeline, "pipeline file")->required();
-  plan_cmd->add_option("--start", plan.start, "x y yaw (m, m, rad)")->expected(3)->required();
-  plan_cmd->add_option("--goal", plan.goal, "x y yaw (m, m, rad)")->expected(3)->required();
+  plan_cmd->add_option("--start", plan.start, "x y yaw (m, m, rad)")->expected(3)->check(number_in(-kAny, kAny))->required();
+  plan_cmd->add_option("--goal", plan.goal, "x y yaw (m, m, rad)")->expected(3)->check(number_in(-kAny, kAny))->required();
   plan_cmd->add_option("--svg", plan.svg, "write the map and the path as an SVG picture");
   plan_cmd->add_option("--set", plan.sets, "override key.path=value (repeatable)");
   plan_cmd->add_flag("--json", plan.json, "metrics as one JSON document on standard output");
@@ -45,7 +78,7 @@ int main(int argc, char** argv) {
   hanav::framework::app::BenchCommandOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "planning-cycle and solver benchmark on fixed problems");
   bench_cmd->add_option("--solver", bench.solvers, "solver plugin to bench (repeatable; default: every solver)");
-  bench_cmd->add_option("--repetitions", bench.repetitions, "cycles per problem and solver")->check(CLI::Range(1, 100000));
+  bench_cmd->add_option("--repetitions", bench.repetitions, "cycles per problem and solver")->check(number_in(1, 100000, true));
   bench_cmd->add_option("--problem", bench.problem_filter, "only problems whose name contains this (e.g. l_turn/100)");
   bench_cmd->add_option("--mode", bench.mode, "cycle: one planning cycle (4 outer x 5 inner); converged: solve to convergence")
       ->check(CLI::IsMember({"cycle", "converged"}));
@@ -70,23 +103,23 @@ int main(int argc, char** argv) {
   auto* soak_seed_opt =
       soak_cmd->add_option("--seed", soak_seed, "seed, a whole number in [0, 2^63 - 1] (default: the scenario's run.seed)");
   soak_cmd->add_option("--set", soak.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
-  soak_cmd->add_option("--duration", soak.duration, "simulated seconds (default 3600)")->check(CLI::Range(1.0, 604800.0));
-  soak_cmd->add_option("--every", soak.every, "simulated seconds between memory samples (default 60)")->check(CLI::Range(0.1, 86400.0));
+  soak_cmd->add_option("--duration", soak.duration, "simulated seconds (default 3600)")->check(number_in(1.0, 604800.0));
+  soak_cmd->add_option("--every", soak.every, "simulated seconds between memory samples (default 60)")->check(number_in(0.1, 86400.0));
   soak_cmd->add_option("--leg", soak.leg, "simulated seconds between the robot's goal changes (default 90)")
-      ->check(CLI::Range(1.0, 86400.0));
+      ->check(number_in(1.0, 86400.0));
   soak_cmd->add_option("--warmup", soak.warmup, "simulated seconds before the memory baseline (default 300)")
-      ->check(CLI::Range(0.0, 604800.0));
+      ->check(number_in(0.0, 604800.0));
   soak_cmd->add_option("--max-growth-mib", soak.max_growth_mib, "allowed growth after the warm-up, MiB (default 8)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(number_in(0.0, 1e6));
 
   hanav::framework::app::EvalCommandOptions evaluation;
   auto* eval_cmd = app.add_subcommand("eval", "scenarios x pipelines x repetitions: tables, plots, report.html");
   eval_cmd->add_option("scenarios", evaluation.scenarios, "scenario files")->required();
   eval_cmd->add_option("--pipeline", evaluation.pipelines, "pipeline file (repeatable; default: each scenario's run.pipeline)");
   eval_cmd->add_option("--repetitions", evaluation.repetitions, "runs per scenario and pipeline, seeds seed..seed+N-1")
-      ->check(CLI::Range(1, 100000));
+      ->check(number_in(1, 100000, true));
   eval_cmd->add_option("--out", evaluation.out, "output folder (default: eval)");
-  eval_cmd->add_option("--jobs", evaluation.jobs, "parallel runs (default: one per core)")->check(CLI::Range(1, 256));
+  eval_cmd->add_option("--jobs", evaluation.jobs, "parallel runs (default: one per core)")->check(number_in(1, 256, true));
   eval_cmd->add_option("--set", evaluation.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
   eval_cmd->add_option("--variant", evaluation.variants,
                        "NAME:KEY=VALUE[,KEY=VALUE...]: run every pipeline once per variant with these pipeline overrides "
@@ -106,9 +139,9 @@ int main(int argc, char** argv) {
   auto* live_cmd = app.add_subcommand("live", "run a pipeline on the wall clock with its DDS sources and driver (docs/live.md)");
   live_cmd->add_option("pipeline", live.pipeline, "pipeline file (e.g. configs/pipelines/pepper.yaml)")->required();
   live_cmd->add_option("--set", live.sets, "override key.path=value (repeatable)");
-  live_cmd->add_option("--goal", live.goal, "x y yaw (m, m, rad): a goal at start (else from a dds_goal source)")->expected(3);
-  live_cmd->add_option("--start", live.start, "x y yaw (m, m, rad): where a simulated base (sim_base) starts")->expected(3);
-  live_cmd->add_option("--duration", live.duration, "stop after this long (s); default: until SIGINT/SIGTERM")->check(CLI::Range(0.0, 1e7));
+  live_cmd->add_option("--goal", live.goal, "x y yaw (m, m, rad): a goal at start (else from a dds_goal source)")->expected(3)->check(number_in(-kAny, kAny));
+  live_cmd->add_option("--start", live.start, "x y yaw (m, m, rad): where a simulated base (sim_base) starts")->expected(3)->check(number_in(-kAny, kAny));
+  live_cmd->add_option("--duration", live.duration, "stop after this long (s); default: until SIGINT/SIGTERM")->check(number_in(0.0, 1e7));
   live_cmd->add_flag("--stop-at-goal", live.stop_at_goal, "stop when the goal is reached");
   live_cmd->add_flag("--json", live.json, "the run's statistics as one JSON document on standard output");
 

@@ -120,6 +120,23 @@ TEST(Robustness, SeedsOutOfRangeAreRefusedInOurWords) {
   }
 }
 
+TEST(Robustness, CommandLineNumbersAreCheckedInOurWords) {
+  struct Case {
+    std::string args;
+    std::string says;
+  };
+  for (const Case& c : {Case{"eval x.yaml --repetitions 1e9", "--repetitions: must be a whole number from 1 to 100000, got '1e9'"},
+                        Case{"eval x.yaml --jobs abc", "--jobs: must be a whole number from 1 to 256, got 'abc'"},
+                        Case{"live x.yaml --duration 1e400", "--duration: must be a number from 0 to 1e+07, got '1e400'"},
+                        Case{"live x.yaml --goal 1 2 abc", "--goal: must be a number, got 'abc'"},
+                        Case{"plan x.yaml --start 1 2 nan --goal 1 2 3", "--start: must be a number, got 'nan'"},
+                        Case{"soak x.yaml --every 0", "--every: must be a number from 0.1 to 86400, got '0'"}}) {
+    const auto r = run_hanav(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
 TEST(Robustness, AnUnreachableGoalIsReportedAsNoPath) {
   const fs::path dir = folder("no_path");
   // A wall across the whole floor between the start and the goal.
