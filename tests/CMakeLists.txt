@@ -24,6 +24,7 @@ hanav_unit_test(elf_probe_test unit/elf_probe_test.cpp)
 hanav_unit_test(dds_test unit/dds_test.cpp)
 target_link_libraries(dds_test PRIVATE hanav::dds hanav_plugin_testing)
 hanav_unit_test(cli_test unit/cli_test.cpp)
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hanav_static_map hanav_inflation hanav_astar hanav_run_log hanav_lm hanav_velocity
                  hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle hanav_dynamic_obstacle)
 hanav_unit_test(layered_costmap_test unit/layered_costmap_test.cpp)

@@ -169,6 +169,16 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
       for (int k = 0; k < eval_options.repetitions; ++k)
         jobs.push_back({s, p, scenarios[s].scenario.run.seed + static_cast<std::uint64_t>(k), !pipelines[s][p].thread_safe});
   const std::filesystem::path out_dir = eval_options.out;
+  // A folder that holds an earlier evaluation: its runs and summaries go first, so the report and
+  // the run folders are this evaluation's only (stale run folders of other scenarios stayed before).
+  if (std::error_code ec; std::filesystem::exists(out_dir / "summary.json", ec)) {
+    log::warn("eval: {} held an earlier evaluation; its runs/, summaries and report are replaced", out_dir.string());
+    for (const char* name : {"runs", "summary.md", "summary.csv", "summary.json", "report.html"})
+      std::filesystem::remove_all(out_dir / name, ec);
+  } else if (std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec)) {
+    log::warn("eval: {} is not empty and holds no evaluation; files with the names eval writes are replaced",
+              out_dir.string());
+  }
   std::vector<Result> results(jobs.size());
   JobQueue queue(jobs);
   Progress progress(jobs.size());
@@ -240,7 +250,7 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   if (eval_options.json) {
     fmt::print("{}\n", json);
   } else {
-    fmt::print(stderr, "{}", eval::summary_markdown(groups));
+    fmt::print("{}", eval::summary_markdown(groups));
   }
   fmt::print(stderr, "{:.0f} s simulated in {:.1f} s of run time on {} threads: {:.1f}x real time per run\n", simulated, wall, threads,
              wall > 0.0 ? simulated / wall : 0.0);

@@ -219,7 +219,8 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
                       {"sink_ms_p99", stats.sink_ms.percentile(0.99)},
                       {"cycle_ms_max", stats.cycle_ms.max()},
                       {"goal_reached_s", stats.goal_reached_at >= 0.0 ? nlohmann::json(stats.goal_reached_at) : nlohmann::json()}};
-  fmt::print(stderr,
+  // The run's statistics are its result: on standard output, unless --json puts the document there.
+  fmt::print(live.json ? stderr : stdout,
              "live: {} after {:.1f} s: {} cycles, {} overruns ({:.2f} % on time), {} failed, driver faults {}, source faults {}, "
              "cycle p50 {:.2f} ms p99 {:.2f} ms (sinks p50 {:.3f} ms)\n",
              end, world.time, stats.cycles, stats.overruns, on_time, stats.failed_cycles, stats.driver_faults, stats.source_faults,

@@ -115,14 +115,14 @@ int run_plan(const GlobalOptions& options, const PlanOptions& plan) {
   if (plan.json) {
     fmt::print("{}\n", metrics.dump(2));
   } else {
-    fmt::print(stderr, "pipeline        {}\nstatus          {}{}\nmap             {} x {} cells at {} m\n", spec->name,
+    fmt::print("pipeline        {}\nstatus          {}{}\nmap             {} x {} cells at {} m\n", spec->name,
                to_string(planned.code()), planned ? "" : " (" + planned.message() + ")", geo.size_x, geo.size_y,
                geo.resolution);
-    fmt::print(stderr, "build           {:.1f} ms\ncostmap update  {:.1f} ms\nplan            {:.2f} ms\n", build_ms,
+    fmt::print("build           {:.1f} ms\ncostmap update  {:.1f} ms\nplan            {:.2f} ms\n", build_ms,
                costmap_ms, plan_ms);
-    fmt::print(stderr, "path length     {:.2f} m ({} poses, {} cells expanded)\n", stats.length_m, path.size(),
+    fmt::print("path length     {:.2f} m ({} poses, {} cells expanded)\n", stats.length_m, path.size(),
                stats.expanded_cells);
-    if (!plan.svg.empty()) fmt::print(stderr, "picture         {}\n", plan.svg);
+    if (!plan.svg.empty()) fmt::print("picture         {}\n", plan.svg);
   }
   return planned ? 0 : 1;
 }

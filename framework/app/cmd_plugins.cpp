@@ -1,4 +1,8 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <filesystem>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +13,10 @@
 namespace hanav::framework::app {
 
 bool load_plugins(const GlobalOptions& options, PluginRegistry& registry) {
+  for (const std::string& dir : options.plugin_path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir, ec)) log::warn("--plugin-path {}: no such file or folder", dir);
+  }
   const auto problems = registry.load_search_path(PluginSearchPath::standard(options.plugin_path));
   for (const Status& s : problems) log::error("{}", s.message());
   return problems.empty();
@@ -40,10 +48,21 @@ std::string range_text(const ParamSpec& spec) {
 
 }  // namespace
 
-int run_plugins(const GlobalOptions& options, bool json) {
+int run_plugins(const GlobalOptions& options, const std::string& filter, bool json) {
   PluginRegistry registry;
   const bool ok = load_plugins(options, registry);
-  const auto plugins = registry.list();
+  auto plugins = registry.list();
+  if (!filter.empty()) {
+    const auto all = plugins;
+    std::erase_if(plugins, [&](const auto* p) { return to_string(p->descriptor.kind) != filter && p->descriptor.name != filter; });
+    if (plugins.empty()) {
+      std::set<std::string> kinds, names;
+      for (const auto* p : all) kinds.insert(to_string(p->descriptor.kind)), names.insert(p->descriptor.name);
+      log::error("plugins: no plugin kind or name '{}' (kinds: {}; names: {})", filter, fmt::join(kinds, ", "),
+                 fmt::join(names, ", "));
+      return 2;
+    }
+  }
   if (json) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto* p : plugins) {
@@ -60,11 +79,11 @@ int run_plugins(const GlobalOptions& options, bool json) {
   } else {
     if (plugins.empty()) fmt::print(stderr, "no plugins found (search path: --plugin-path, HANAV_PLUGIN_PATH, defaults)\n");
     for (const auto* p : plugins) {
-      fmt::print(stderr, "{:<15} {:<22} {:<7} {}\n", to_string(p->descriptor.kind), p->descriptor.name,
+      fmt::print("{:<15} {:<22} {:<7} {}\n", to_string(p->descriptor.kind), p->descriptor.name,
                  p->descriptor.version, p->library_path.string());
-      fmt::print(stderr, "    {}\n", p->descriptor.summary);
+      fmt::print("    {}\n", p->descriptor.summary);
       for (const auto& spec : p->descriptor.schema.specs()) {
-        fmt::print(stderr, "    {:<28} {:<11} {:<10} {:<6} {:<16} {}\n", spec.name, to_string(spec.type),
+        fmt::print("    {:<28} {:<11} {:<10} {:<6} {:<16} {}\n", spec.name, to_string(spec.type),
                    spec.default_value ? format_param_value(*spec.default_value) : std::string("(required)"), spec.units,
                    range_text(spec), spec.description);
       }

@@ -3,6 +3,8 @@
 // Exit 0 when the scenario's `expect:` holds, 1 when it does not, 2 on bad input.
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include "framework/app/commands.hpp"
 #include "framework/app/scenario_runs.hpp"
 #include "framework/app/scratch_dir.hpp"
@@ -36,8 +38,23 @@ int run_run(const GlobalOptions& options, const RunCommandOptions& run) {
   for (const eval::ExpectationResult& e : outcome.expectations)
     text += fmt::format("expect {:<20} {}  {}\n", e.name, e.held ? "holds" : "VIOLATED", e.detail);
   if (!run.out.empty()) text += fmt::format("files in {}\n", run.out);
-  fmt::print(stderr, "{}", text);
-  if (run.json) fmt::print("{}\n", eval::episode_metrics_json(outcome.metrics));
+  if (run.out.empty()) text += "no files written (--out DIR writes the log, metrics and plots)\n";
+  fmt::print(run.json ? stderr : stdout, "{}", text);  // the result; with --json the document is it
+  if (run.json) {
+    nlohmann::json doc;
+    doc["scenario"] = loaded->scenario.name;
+    doc["scenario_file"] = run.scenario;
+    doc["pipeline"] = pipeline->name;
+    doc["seed"] = seed;
+    doc["end_reason"] = outcome.log.end_reason;
+    doc["expectations_held"] = outcome.expectations_held;
+    doc["expectations"] = nlohmann::json::array();
+    for (const eval::ExpectationResult& e : outcome.expectations)
+      doc["expectations"].push_back({{"name", e.name}, {"held", e.held}, {"detail", e.detail}});
+    doc["out"] = run.out.empty() ? nlohmann::json() : nlohmann::json(run.out);
+    doc["metrics"] = nlohmann::json::parse(eval::episode_metrics_json(outcome.metrics));
+    fmt::print("{}\n", doc.dump(2));
+  }
   return outcome.expectations_held ? 0 : 1;
 }
 

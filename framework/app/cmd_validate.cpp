@@ -50,7 +50,9 @@ int run_validate(const GlobalOptions& options, const std::vector<std::string>& f
                           {"message", d.message}});
     }
     report.push_back({{"file", path}, {"valid", file_diagnostics.empty()}, {"problems", problems}});
-    if (file_diagnostics.empty()) log::info("{}: ok", path);
+    // "ok" only for a file that is valid with every plugin loaded (a refused library may be the
+    // one that would have reported a problem).
+    if (file_diagnostics.empty() && plugins_ok && !json) fmt::print("{}: ok\n", path);
     diagnostics.append(file_diagnostics);
   }
   if (!diagnostics.empty()) fmt::print(stderr, "{}", diagnostics.format());

@@ -19,7 +19,9 @@ struct GlobalOptions {
 // Returns false when any library was refused.
 bool load_plugins(const GlobalOptions& options, PluginRegistry& registry);
 
-int run_plugins(const GlobalOptions& options, bool json);
+// `filter`: only plugins of that kind or with that name (empty: all); nothing matching exits 2,
+// naming the kinds and names that exist.
+int run_plugins(const GlobalOptions& options, const std::string& filter, bool json);
 int run_validate(const GlobalOptions& options, const std::vector<std::string>& files, const std::vector<std::string>& sets,
                  bool json);
 

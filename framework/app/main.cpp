@@ -2,7 +2,9 @@
 // as one JSON document; human-readable text goes to standard error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 
 #include "framework/app/commands.hpp"
 #include "framework/core/log.hpp"
+#include "hanav/abi.hpp"
 
 using hanav::framework::app::GlobalOptions;
 
@@ -50,14 +53,21 @@ const double kAny = std::numeric_limits<double>::infinity();
 int main(int argc, char** argv) {
   CLI::App app{"hanav: human-aware robot navigation (CoHAN re-created as plugins)", "hanav"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("hanav {} (plugin ABI {}.{})", HANAV_VERSION_STRING, hanav::kAbiMajor,
+                                                hanav::kAbiMinor));
+  // Global options are accepted after the sub-command too (`hanav plugins --plugin-path DIR`).
+  app.fallthrough();
   GlobalOptions global;
   app.add_option("--plugin-path", global.plugin_path,
-                 "extra plugin folder or library (repeatable; searched before HANAV_PLUGIN_PATH and the defaults)");
+                 "extra plugin folder or library (repeatable; searched before HANAV_PLUGIN_PATH and the defaults)")
+      ->allow_extra_args(false);  // one value per --plugin-path: a positional argument after it is not taken
   app.add_option("--log-level", global.log_level, "debug | info | warn | error")
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
 
   bool json = false;
+  std::string plugins_filter;
   auto* plugins = app.add_subcommand("plugins", "list every plugin found: kind, name, library, version, parameters");
+  plugins->add_option("filter", plugins_filter, "only plugins of this kind (e.g. term) or with this name (e.g. lm)");
   plugins->add_flag("--json", json, "one JSON document on standard output");
 
   std::vector<std::string> files, sets;
@@ -145,6 +155,17 @@ int main(int argc, char** argv) {
   live_cmd->add_flag("--stop-at-goal", live.stop_at_goal, "stop when the goal is reached");
   live_cmd->add_flag("--json", live.json, "the run's statistics as one JSON document on standard output");
 
+  // "unknown subcommand 'x'" rather than CLI11's "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string first = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), first) == names.end()) {
+      fmt::print(stderr, "hanav: unknown subcommand '{}' (commands: {})\nRun with --help for more information.\n", first,
+                 fmt::join(names, ", "));
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -155,7 +176,7 @@ int main(int argc, char** argv) {
   hanav::framework::log::parse_level(global.log_level, level);
   hanav::framework::log::set_level(level);
 
-  if (plugins->parsed()) return hanav::framework::app::run_plugins(global, json);
+  if (plugins->parsed()) return hanav::framework::app::run_plugins(global, plugins_filter, json);
   if (validate->parsed()) return hanav::framework::app::run_validate(global, files, sets, json);
   if (plan_cmd->parsed()) return hanav::framework::app::run_plan(global, plan);
   if (bench_cmd->parsed()) return hanav::framework::app::run_bench(global, bench);

@@ -111,7 +111,7 @@ if wrong or float(q["default"]) != 0.3:
 print(f"   term keep_right {p['version']} from {p['library']}: offset_m real, default {q['default']} m, "
       f"[{q['min']}, {q['max']}]")
 EOF
-"$hanav" --plugin-path "$template_build" plugins 2> "$tmp/plugins.txt" > /dev/null || true
+"$hanav" --plugin-path "$template_build" plugins > "$tmp/plugins.txt" 2> "$tmp/plugins.err" || true  # the listing is on stdout
 grep -q "keep_right" "$tmp/plugins.txt" || fail_with_log "$tmp/plugins.txt" "the text listing of hanav plugins does not show keep_right"
 
 # A pipeline with the term under a band_planner. The solver (lm) and the global planner (astar)

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 
 namespace fs = std::filesystem;
@@ -178,5 +181,76 @@ TEST(Cli, BenchJsonHasOneRecordPerProblemAndSolver) {
   EXPECT_NE(r.out.find("\"human_bands\": 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"human_bands\": 0"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("\"status\": \"ok\""), r.out.find("\"status\""));
-  EXPECT_EQ(run("bench --solver no_such_solver").exit_code, 1);
+  const auto unknown = run("bench --solver no_such_solver");
+  EXPECT_EQ(unknown.exit_code, 2) << "bad usage";
+  EXPECT_NE(unknown.out.find("no solver 'no_such_solver' (solvers: "), std::string::npos) << unknown.out;
+}
+
+// Shell conventions (issue #13): results on standard output, logs on standard error; --version;
+// unknown sub-commands, filters and problems that match nothing exit 2 naming what exists; global
+// options after the sub-command; a missing --plugin-path folder is warned about.
+TEST(Cli, ResultsGoToStandardOutputAndMistakesAreNamed) {
+  const Result version = run_stdout("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("hanav 0.1.0 (plugin ABI ", 0), 0u) << version.out;
+
+  const Result unknown = run("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.out.find("unknown subcommand 'frobnicate' (commands: plugins, validate,"), std::string::npos) << unknown.out;
+
+  const Result solvers = run_stdout("plugins solver");
+  EXPECT_EQ(solvers.exit_code, 0);
+  EXPECT_NE(solvers.out.find("solver          lm "), std::string::npos) << "the listing is on stdout: " << solvers.out;
+  EXPECT_EQ(solvers.out.find("term "), std::string::npos) << "only solvers: " << solvers.out;
+  const Result lm = run_stdout("plugins lm");
+  EXPECT_EQ(lm.out.find("solver          ceres"), std::string::npos) << lm.out;
+  EXPECT_NE(lm.out.find("solver          lm "), std::string::npos) << lm.out;
+  const Result none = run("plugins no_such_thing");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.out.find("(kinds: driver, global_planner,"), std::string::npos) << none.out;
+
+  const Result after = run("plugins --plugin-path /nonexistent_hanav_dir solver 2>&1 >/dev/null");
+  EXPECT_EQ(after.exit_code, 0) << after.out;
+  EXPECT_NE(after.out.find("--plugin-path /nonexistent_hanav_dir: no such file or folder"), std::string::npos) << after.out;
+
+  const Result problem = run("bench --problem no_such_problem");
+  EXPECT_EQ(problem.exit_code, 2);
+  EXPECT_NE(problem.out.find("(problems: straight/50/0,"), std::string::npos) << problem.out;
+
+  const Result valid = run_stdout("validate " + kSource + "/configs/pipelines/cohan.yaml");
+  EXPECT_EQ(valid.exit_code, 0);
+  EXPECT_NE(valid.out.find("cohan.yaml: ok"), std::string::npos) << valid.out;
+}
+
+TEST(Cli, RunSaysWhatItWroteAndItsJsonCarriesTheOutcome) {
+  const std::string scenario = kSource + "/configs/scenarios/open_space.yaml";
+  const Result text = run_stdout("run " + scenario);
+  EXPECT_EQ(text.exit_code, 0) << text.out;
+  EXPECT_NE(text.out.find("scenario open_space | pipeline teb_baseline | seed 1 | goal reached"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("no files written (--out DIR"), std::string::npos) << text.out;
+  const Result json = run_stdout("run " + scenario + " --json --seed 3");
+  ASSERT_EQ(json.exit_code, 0) << json.out;
+  const auto doc = nlohmann::json::parse(json.out);
+  EXPECT_EQ(doc["scenario"], "open_space");
+  EXPECT_EQ(doc["pipeline"], "teb_baseline");
+  EXPECT_EQ(doc["seed"], 3);
+  EXPECT_EQ(doc["end_reason"].get<std::string>().rfind("goal reached", 0), 0u) << doc["end_reason"];
+  EXPECT_TRUE(doc["expectations_held"].get<bool>());
+  EXPECT_FALSE(doc["expectations"].empty());
+  EXPECT_TRUE(doc["out"].is_null());
+  EXPECT_TRUE(doc["metrics"].contains("success")) << json.out;
+}
+
+TEST(Cli, EvalIntoAFolderOfAnEarlierEvaluationReplacesItsRuns) {
+  const fs::path out = fs::path(::testing::TempDir()) / "cli_eval_again";
+  fs::remove_all(out);
+  const std::string args = "eval " + kSource + "/configs/scenarios/open_space.yaml --repetitions 1 --out " + out.string();
+  ASSERT_EQ(run(args).exit_code, 0);
+  fs::create_directories(out / "runs" / "stale_scenario");  // as if an earlier eval had run another scenario
+  const Result again = run(args);
+  EXPECT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_NE(again.out.find("held an earlier evaluation; its runs/, summaries and report are replaced"), std::string::npos)
+      << again.out;
+  EXPECT_FALSE(fs::exists(out / "runs" / "stale_scenario"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
