@@ -4,8 +4,10 @@
 
 #include "framework/app/commands.hpp"
 #include "framework/config/pipeline.hpp"
+#include "framework/config/robot_profile.hpp"
 #include "framework/core/log.hpp"
 #include "framework/scenario/scenario.hpp"
+#include "hanav/sdk/map_io.hpp"
 
 namespace hanav::framework::app {
 
@@ -38,8 +40,16 @@ int run_validate(const GlobalOptions& options, const std::vector<std::string>& f
         // The overrides did not apply: validating the file as it stands would report the wrong thing.
       } else if (scenario::is_scenario_file(file->root)) {
         scenario::validate_scenario(*file, registry, file_diagnostics);
-      } else if (!file->root["hanav_pipeline"]) {
-        file_diagnostics.add({path, 1, 1}, "", "not a hanav file: expected `hanav_pipeline: 1` (or `hanav_scenario: 1`)");
+      } else if (file->root.IsMap() && file->root["hanav_robot"]) {
+        (void)validate_robot_profile(*file, "robot profile " + path, file_diagnostics);
+      } else if (file->root.IsMap() && file->root["image"] && file->root["resolution"]) {
+        // A map_server map: read as the static_map layer reads it (the image too).
+        const sdk::MapLoadResult map = sdk::load_map(path);
+        if (!map.status) file_diagnostics.add({path, 0, 0}, "", map.status.message());
+      } else if (!file->root.IsMap() || !file->root["hanav_pipeline"]) {
+        file_diagnostics.add({path, 1, 1}, "",
+                             "not a hanav file: expected `hanav_pipeline: 1`, `hanav_scenario: 1`, `hanav_robot: 1` or a "
+                             "map_server map (image, resolution, origin)");
       } else {
         validate_pipeline(*file, registry, file_diagnostics);
       }

@@ -105,6 +105,12 @@ class PipelineValidator {
   std::optional<PipelineSpec> run() {
     const YAML::Node& root = file_.root;
     const std::size_t before = diagnostics_.size();
+    if (root.IsMap() && root["hanav_scenario"] && !root["hanav_pipeline"]) {  // one line, not one per key
+      ctx_.error(root["hanav_scenario"], "hanav_scenario",
+                 "this is a scenario file (hanav_scenario: 1), not a pipeline: `hanav run` it (its run.pipeline is "
+                 "used, or --pipeline)");
+      return std::nullopt;
+    }
     check_keys(root,
                {{"hanav_pipeline", true}, {"name", true}, {"description"}, {"rate_hz"}, {"robot", true},
                 {"nodes", true}},

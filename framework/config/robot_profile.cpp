@@ -58,6 +58,21 @@ std::vector<fs::path> config_search_dirs(const fs::path& referring_file) {
   return dirs;
 }
 
+std::optional<Params> validate_robot_profile(const YamlFile& file, const std::string& label, Diagnostics& diagnostics) {
+  const std::size_t before = diagnostics.size();
+  ValidationContext ctx{&file, &diagnostics};
+  check_keys(file.root, {{"hanav_robot", true}, {"name", true}, {"description"}, {"model", true}}, "", "a robot profile",
+             ctx);
+  if (file.root.IsMap() && file.root["hanav_robot"] &&
+      (!file.root["hanav_robot"].IsScalar() || file.root["hanav_robot"].Scalar() != "1")) {
+    ctx.error(file.root["hanav_robot"], "hanav_robot", "unsupported robot profile version (expected 1)");
+  }
+  if (!file.root.IsMap()) return std::nullopt;
+  Params params = validate_params(file.root["model"], file.root, robot_model_schema(), "model", label, ctx);
+  if (diagnostics.size() != before) return std::nullopt;
+  return params;
+}
+
 std::optional<Params> load_robot_profile(const std::string& profile, const YAML::Node& at,
                                          const ValidationContext& referring, Diagnostics& diagnostics) {
   bool valid_name = !profile.empty();
@@ -74,19 +89,9 @@ std::optional<Params> load_robot_profile(const std::string& profile, const YAML:
       tried.push_back(candidate.lexically_normal().string());
       continue;
     }
-    const std::size_t before = diagnostics.size();
     auto file = load_yaml_file(candidate, diagnostics);
     if (!file) return std::nullopt;
-    ValidationContext ctx{&*file, &diagnostics};
-    check_keys(file->root, {{"hanav_robot", true}, {"name", true}, {"description"}, {"model", true}}, "",
-               "a robot profile", ctx);
-    if (file->root["hanav_robot"] && file->root["hanav_robot"].Scalar() != "1") {
-      ctx.error(file->root["hanav_robot"], "hanav_robot", "unsupported robot profile version (expected 1)");
-    }
-    Params params = validate_params(file->root["model"], file->root, robot_model_schema(), "model",
-                                    fmt::format("robot profile '{}'", profile), ctx);
-    if (diagnostics.size() != before) return std::nullopt;
-    return params;
+    return validate_robot_profile(*file, fmt::format("robot profile '{}'", profile), diagnostics);
   }
   referring.error(at, "robot.profile",
                   fmt::format("robot profile '{}' not found (looked for {})", profile, fmt::join(tried, ", ")));

@@ -133,12 +133,19 @@ Status PluginRegistry::load_library(const fs::path& path) {
     return Status::invalid(fmt::format("{}: registration failed: {}", path.string(), s.message()));
   }
   // Check the whole library before registering any of it, so a refused library leaves no trace.
+  std::vector<bool> shadowed(registrar.collected.size(), false);
   for (std::size_t i = 0; i < registrar.collected.size(); ++i) {
     const PluginDescriptor& d = registrar.collected[i];
     if (d.create == nullptr || d.name.empty()) {
       return Status::invalid(fmt::format("{}: registers a plugin without a name or factory", path.string()));
     }
     if (const RegisteredPlugin* existing = find(d.kind, d.name); existing != nullptr) {
+      const auto from = std::find_if(library_entry_.begin(), library_entry_.end(),
+                                     [&](const auto& e) { return e.first == existing->library_path; });
+      if (entry_ >= 0 && from != library_entry_.end() && from->second < entry_) {
+        shadowed[i] = true;  // an earlier search-path entry has it: that one is used
+        continue;
+      }
       return Status::invalid(fmt::format("{}: duplicate plugin {}: already registered by {}", path.string(),
                                          describe_plugin(d.kind, d.name),
                                          existing->library_path.empty() ? std::string("the host")
@@ -150,17 +157,28 @@ Status PluginRegistry::load_library(const fs::path& path) {
       }
     }
   }
-  for (auto& d : registrar.collected) {
+  bool any = false;
+  for (std::size_t i = 0; i < registrar.collected.size(); ++i) {
+    PluginDescriptor& d = registrar.collected[i];
+    if (shadowed[i]) {
+      log::warn("{}: {} is shadowed by {} (earlier on the plugin search path)", path.string(),
+                describe_plugin(d.kind, d.name), find(d.kind, d.name)->library_path.string());
+      continue;
+    }
     log::debug("registered {} from {}", describe_plugin(d.kind, d.name), canonical.string());
     plugins_.push_back({std::move(d), canonical, library});
+    any = true;
   }
-  libraries_.push_back(canonical);
+  libraries_.push_back(canonical);  // also when every plugin was shadowed: not loaded again
+  if (any) library_entry_.emplace_back(canonical, entry_);
   return Status::ok();
 }
 
 std::vector<Status> PluginRegistry::load_search_path(const PluginSearchPath& path) {
   std::vector<Status> problems;
+  entry_ = -1;
   for (const fs::path& entry : path.entries) {
+    ++entry_;
     std::error_code ec;
     if (fs::is_directory(entry, ec)) {
       std::vector<fs::path> files;
@@ -189,6 +207,7 @@ std::vector<Status> PluginRegistry::load_search_path(const PluginSearchPath& pat
       log::debug("plugin path entry {} does not exist", entry.string());
     }
   }
+  entry_ = -1;
   return problems;
 }
 
@@ -248,6 +267,7 @@ Status PluginRegistry::create(PluginKind kind, std::string_view name, PluginPtr<
 void PluginRegistry::clear() {
   plugins_.clear();
   libraries_.clear();
+  library_entry_.clear();
 }
 
 }  // namespace hanav::framework

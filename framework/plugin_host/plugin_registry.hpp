@@ -51,7 +51,10 @@ class PluginRegistry {
   Status load_library(const std::filesystem::path& path);
   // Loads every `*.so` of the folders (non-recursive, sorted by name, so deterministic) and every
   // library file named on the path. In folders, libraries without the `hanav` section are skipped;
-  // files named directly must be hanav plugins. Returns one message per problem.
+  // files named directly must be hanav plugins. A plugin that an earlier entry of the path already
+  // registered is shadowed: the earlier one is used and a warning names both (a build tree before
+  // an install); the same plugin twice within one entry is a problem. Returns one message per
+  // problem.
   std::vector<Status> load_search_path(const PluginSearchPath& path);
   // For unit tests: registers a descriptor of a statically linked plugin.
   Status add_static(PluginDescriptor descriptor);
@@ -80,6 +83,9 @@ class PluginRegistry {
  private:
   std::vector<RegisteredPlugin> plugins_;
   std::vector<std::filesystem::path> libraries_;  // canonical paths already loaded
+  // While load_search_path runs: the entry being loaded, and the entry each library came from.
+  int entry_ = -1;
+  std::vector<std::pair<std::filesystem::path, int>> library_entry_;
 };
 
 // "plugin kind 'layer' name 'static_map'" style identification for messages.

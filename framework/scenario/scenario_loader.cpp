@@ -45,6 +45,12 @@ class ScenarioValidator {
     const YAML::Node& root = file_.root;
     const std::size_t before = diagnostics_.size();
     s_.file = std::filesystem::absolute(file_.path).lexically_normal();
+    if (root.IsMap() && root["hanav_pipeline"] && !root["hanav_scenario"]) {  // one line, not one per key
+      ctx_.error(root["hanav_pipeline"], "hanav_pipeline",
+                 "this is a pipeline file (hanav_pipeline: 1), not a scenario: give it with --pipeline, or "
+                 "`hanav live` it");
+      return std::nullopt;
+    }
     check_keys(root,
                {{"hanav_scenario", true},
                 {"name", true},

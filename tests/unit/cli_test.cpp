@@ -54,9 +54,11 @@ TEST(Cli, PluginPathAddsLibrariesAndRefusalsExitNonZero) {
   r = run("--plugin-path " + kFixtures + "/not_a_plugin/libfixture_not_a_plugin.so plugins");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("is not a hanav plugin library"), std::string::npos) << r.out;
-  r = run("--plugin-path " + kFixtures + "/good --plugin-path " + kFixtures + "/duplicate plugins");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("duplicate plugin sink 'fixture_sink'"), std::string::npos) << r.out;
+  // The same plugin in two search-path entries: the earlier shadows the later, with a warning.
+  r = run("--plugin-path " + kFixtures + "/good --plugin-path " + kFixtures + "/duplicate plugins fixture_sink");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("libfixture_duplicate.so: sink 'fixture_sink' is shadowed by"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1.2.3"), std::string::npos) << "the earlier one's version: " << r.out;
 }
 
 TEST(Cli, ValidateAcceptsTheShippedPipelines) {
@@ -253,4 +255,33 @@ TEST(Cli, EvalIntoAFolderOfAnEarlierEvaluationReplacesItsRuns) {
       << again.out;
   EXPECT_FALSE(fs::exists(out / "runs" / "stale_scenario"));
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+// Issue #13: `validate` knows every file hanav reads (robot profiles, map_server maps), and a
+// pipeline given where a scenario is expected (or the reverse) is said in one line.
+TEST(Cli, ValidateKnowsRobotProfilesAndMapsAndTheWrongKindOfFileIsOneLine) {
+  const Result known = run_stdout("validate " + kSource + "/configs/robots/pepper.yaml " + kSource + "/configs/maps/laas_adream.yaml");
+  EXPECT_EQ(known.exit_code, 0) << known.out;
+  EXPECT_NE(known.out.find("pepper.yaml: ok"), std::string::npos) << known.out;
+  EXPECT_NE(known.out.find("laas_adream.yaml: ok"), std::string::npos) << known.out;
+  const fs::path dir = fs::path(::testing::TempDir()) / "cli_validate_kinds";
+  fs::create_directories(dir);
+  std::ofstream(dir / "robot.yaml") << "hanav_robot: 1\nname: x\nmodel: {max_vel_x: -3}\n";
+  std::ofstream(dir / "map.yaml")
+      << "image: nothere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const Result bad = run("validate " + (dir / "robot.yaml").string() + " " + (dir / "map.yaml").string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("robot.yaml:3:"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("'max_vel_x' = -3 is out of range"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("nothere.pgm: cannot open image file"), std::string::npos) << bad.out;
+
+  const Result pipeline_as_scenario = run("run " + kSource + "/configs/pipelines/cohan.yaml");
+  EXPECT_EQ(pipeline_as_scenario.exit_code, 2);
+  EXPECT_NE(pipeline_as_scenario.out.find("this is a pipeline file (hanav_pipeline: 1), not a scenario"), std::string::npos)
+      << pipeline_as_scenario.out;
+  EXPECT_EQ(pipeline_as_scenario.out.find("unknown key"), std::string::npos) << "one line: " << pipeline_as_scenario.out;
+  const Result scenario_as_pipeline = run("live " + kSource + "/configs/scenarios/open_space.yaml");
+  EXPECT_NE(scenario_as_pipeline.exit_code, 0);
+  EXPECT_NE(scenario_as_pipeline.out.find("this is a scenario file (hanav_scenario: 1), not a pipeline"), std::string::npos)
+      << scenario_as_pipeline.out;
 }

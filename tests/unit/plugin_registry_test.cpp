@@ -149,6 +149,32 @@ TEST(PluginRegistry, RefusesDuplicateKindAndNameNamingBothLibraries) {
   EXPECT_EQ(registry.find(hanav::PluginKind::kSink, "fixture_sink")->descriptor.version, "1.2.3");
 }
 
+// Issue #13: the same plugin in two entries of the search path (a build tree before an install):
+// the earlier entry's is used, the later is shadowed (a warning), and nothing is refused.
+TEST(PluginRegistry, AnEarlierSearchPathEntryShadowsTheSamePluginInALaterOne) {
+  const fs::path later = fs::path(::testing::TempDir()) / "hanav_shadow_later";
+  fs::remove_all(later);
+  fs::create_directories(later);
+  fs::copy_file(kFixtures / "duplicate" / "libfixture_duplicate.so", later / "libfixture_duplicate.so");
+  hf::PluginSearchPath path;
+  path.entries = {kGood.parent_path(), later};
+  hf::PluginRegistry registry;
+  EXPECT_TRUE(registry.load_search_path(path).empty()) << "shadowing is not a problem";
+  const hf::RegisteredPlugin* sink = registry.find(hanav::PluginKind::kSink, "fixture_sink");
+  ASSERT_NE(sink, nullptr);
+  EXPECT_EQ(sink->descriptor.version, "1.2.3") << "the earlier entry's";
+  EXPECT_EQ(sink->library_path.filename(), "libfixture_good.so");
+  // Within one folder the same plugin twice stays a problem.
+  fs::copy_file(kGood, later / "libfixture_good.so");
+  hf::PluginSearchPath one;
+  one.entries = {later};
+  hf::PluginRegistry same;
+  const auto problems = same.load_search_path(one);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message().find("duplicate plugin sink 'fixture_sink'"), std::string::npos) << problems[0].message();
+  fs::remove_all(later);
+}
+
 TEST(PluginRegistry, MissingLibraryIsNotFound) {
   hf::PluginRegistry registry;
   const hanav::Status s = registry.load_library(kFixtures / "nope" / "libnope.so");
