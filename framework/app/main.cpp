@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
                                                 hanav::kAbiMinor));
   // Global options are accepted after the sub-command too (`hanav plugins --plugin-path DIR`).
   app.fallthrough();
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
+  app.footer("Example: hanav run configs/scenarios/narrow_corridor_insisting.yaml --pipeline configs/pipelines/cohan.yaml "
+             "--out run1\nDocs: docs/cli.md");
   GlobalOptions global;
   app.add_option("--plugin-path", global.plugin_path,
                  "extra plugin folder or library (repeatable; searched before HANAV_PLUGIN_PATH and the defaults)")
@@ -155,6 +158,16 @@ int main(int argc, char** argv) {
   live_cmd->add_flag("--stop-at-goal", live.stop_at_goal, "stop when the goal is reached");
   live_cmd->add_flag("--json", live.json, "the run's statistics as one JSON document on standard output");
 
+  // An example under each sub-command's --help.
+  plugins->footer("Example: hanav plugins term");
+  validate->footer("Example: hanav validate configs/pipelines/cohan.yaml --set nodes.local_planner.solver.plugin=ceres");
+  plan_cmd->footer("Example: hanav plan configs/pipelines/adream_global.yaml --start 2 -4 1.57 --goal 8 20 1.57 --svg path.svg");
+  bench_cmd->footer("Example: hanav bench --solver lm --solver ceres --problem straight");
+  run_cmd->footer("Example: hanav run configs/scenarios/narrow_corridor_insisting.yaml --pipeline configs/pipelines/cohan.yaml --out run1");
+  soak_cmd->footer("Example: hanav soak configs/scenarios/crowd_hall.yaml --set crowd.count=30 --duration 300");
+  eval_cmd->footer("Example: hanav eval configs/scenarios/open_space.yaml configs/scenarios/narrow_corridor.yaml --pipeline configs/pipelines/cohan.yaml --pipeline configs/pipelines/teb_baseline.yaml --repetitions 10 --out eval");
+  predict_cmd->footer("Example: hanav predict configs/scenarios/data/eth_ucy/*.txt --predictor constant_velocity --predictor goal_bayes");
+  live_cmd->footer("Example: hanav live configs/pipelines/cohan.yaml --start 1.5 2 0 --goal 2.5 2 0 --stop-at-goal");
   // "unknown subcommand 'x'" rather than CLI11's "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     const std::string first = argv[1];

@@ -219,6 +219,11 @@ TEST(Cli, ResultsGoToStandardOutputAndMistakesAreNamed) {
   EXPECT_EQ(problem.exit_code, 2);
   EXPECT_NE(problem.out.find("(problems: straight/50/0,"), std::string::npos) << problem.out;
 
+  const Result help = run_stdout("soak --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--duration FLOAT:NUMBER=3600"), std::string::npos) << "defaults shown: " << help.out;
+  EXPECT_NE(help.out.find("Example: hanav soak configs/scenarios/crowd_hall.yaml"), std::string::npos) << help.out;
+
   const Result valid = run_stdout("validate " + kSource + "/configs/pipelines/cohan.yaml");
   EXPECT_EQ(valid.exit_code, 0);
   EXPECT_NE(valid.out.find("cohan.yaml: ok"), std::string::npos) << valid.out;
