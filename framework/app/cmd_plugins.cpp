@@ -8,6 +8,7 @@
 
 #include "framework/app/commands.hpp"
 #include "framework/config/param_validation.hpp"
+#include "framework/config/pipeline.hpp"
 #include "framework/core/log.hpp"
 
 namespace hanav::framework::app {
@@ -51,38 +52,51 @@ std::string range_text(const ParamSpec& spec) {
 int run_plugins(const GlobalOptions& options, const std::string& filter, bool json) {
   PluginRegistry registry;
   const bool ok = load_plugins(options, registry);
-  auto plugins = registry.list();
-  if (!filter.empty()) {
-    const auto all = plugins;
-    std::erase_if(plugins, [&](const auto* p) { return to_string(p->descriptor.kind) != filter && p->descriptor.name != filter; });
-    if (plugins.empty()) {
-      std::set<std::string> kinds, names;
-      for (const auto* p : all) kinds.insert(to_string(p->descriptor.kind)), names.insert(p->descriptor.name);
-      log::error("plugins: no plugin kind or name '{}' (kinds: {}; names: {})", filter, fmt::join(kinds, ", "),
-                 fmt::join(names, ", "));
-      return 2;
-    }
+  // The plugins, then the built-in composite nodes (kind "node"), whose parameters a pipeline sets too.
+  struct Entry {
+    std::string kind, name, version, library, summary;
+    const ParamSchema* schema;
+  };
+  std::vector<Entry> all;
+  for (const auto* p : registry.list()) {
+    all.push_back({to_string(p->descriptor.kind), p->descriptor.name, p->descriptor.version, p->library_path.string(),
+                   p->descriptor.summary, &p->descriptor.schema});
+  }
+  all.push_back({"node", "costmap", "built-in", "(hanav)", "kind: costmap - a layered costmap: `layers:` in order, these params",
+                 &costmap_node_schema()});
+  all.push_back({"node", "predictors", "built-in", "(hanav)",
+                 "kind: predictors - named predictor instances under `predictors:`, these params", &predictors_node_schema()});
+  all.push_back({"node", "band_planner", "built-in", "(hanav)",
+                 "kind: band_planner - the TEB band planner: `solver:`, `terms:`, these params", &band_planner_node_schema()});
+  std::vector<const Entry*> shown;
+  for (const Entry& e : all)
+    if (filter.empty() || e.kind == filter || e.name == filter) shown.push_back(&e);
+  if (shown.empty()) {
+    std::set<std::string> kinds, names;
+    for (const Entry& e : all) kinds.insert(e.kind), names.insert(e.name);
+    log::error("plugins: no plugin kind or name '{}' (kinds: {}; names: {})", filter, fmt::join(kinds, ", "),
+               fmt::join(names, ", "));
+    return 2;
   }
   if (json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto* p : plugins) {
+    for (const Entry* e : shown) {
       nlohmann::json params = nlohmann::json::array();
-      for (const auto& spec : p->descriptor.schema.specs()) params.push_back(param_json(spec));
-      out.push_back({{"kind", to_string(p->descriptor.kind)},
-                     {"name", p->descriptor.name},
-                     {"version", p->descriptor.version},
-                     {"summary", p->descriptor.summary},
-                     {"library", p->library_path.string()},
+      for (const auto& spec : e->schema->specs()) params.push_back(param_json(spec));
+      out.push_back({{"kind", e->kind},
+                     {"name", e->name},
+                     {"version", e->version},
+                     {"summary", e->summary},
+                     {"library", e->library},
                      {"parameters", params}});
     }
     fmt::print("{}\n", out.dump(2));
   } else {
-    if (plugins.empty()) fmt::print(stderr, "no plugins found (search path: --plugin-path, HANAV_PLUGIN_PATH, defaults)\n");
-    for (const auto* p : plugins) {
-      fmt::print("{:<15} {:<22} {:<7} {}\n", to_string(p->descriptor.kind), p->descriptor.name,
-                 p->descriptor.version, p->library_path.string());
-      fmt::print("    {}\n", p->descriptor.summary);
-      for (const auto& spec : p->descriptor.schema.specs()) {
+    if (registry.list().empty()) fmt::print(stderr, "no plugins found (search path: --plugin-path, HANAV_PLUGIN_PATH, defaults)\n");
+    for (const Entry* e : shown) {
+      fmt::print("{:<15} {:<22} {:<7} {}\n", e->kind, e->name, e->version, e->library);
+      fmt::print("    {}\n", e->summary);
+      for (const auto& spec : e->schema->specs()) {
         fmt::print("    {:<28} {:<11} {:<10} {:<6} {:<16} {}\n", spec.name, to_string(spec.type),
                    spec.default_value ? format_param_value(*spec.default_value) : std::string("(required)"), spec.units,
                    range_text(spec), spec.description);

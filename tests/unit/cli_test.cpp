@@ -207,6 +207,9 @@ TEST(Cli, ResultsGoToStandardOutputAndMistakesAreNamed) {
   const Result lm = run_stdout("plugins lm");
   EXPECT_EQ(lm.out.find("solver          ceres"), std::string::npos) << lm.out;
   EXPECT_NE(lm.out.find("solver          lm "), std::string::npos) << lm.out;
+  const Result node = run_stdout("plugins band_planner");
+  EXPECT_NE(node.out.find("node            band_planner"), std::string::npos) << "built-in node parameters: " << node.out;
+  EXPECT_NE(node.out.find("dt_ref"), std::string::npos) << node.out;
   const Result none = run("plugins no_such_thing");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.out.find("(kinds: driver, global_planner,"), std::string::npos) << none.out;
