@@ -22,6 +22,38 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& sets, Diag
   return overrides;
 }
 
+// Input files that path parameters (kPath: maps, pedestrian files) name must exist; the check is
+// `validate`'s alone, since `run` replaces the maps with the scenario's before anything reads them.
+void check_path(PluginKind kind, const std::string& plugin, const Params& params, const std::string& instance,
+                const SourceLocation& where, const PluginRegistry& registry, Diagnostics& diagnostics) {
+  const RegisteredPlugin* p = registry.find(kind, plugin);
+  if (p == nullptr) return;
+  for (const ParamSpec& spec : p->descriptor.schema.specs()) {
+    if (spec.type != ParamType::kPath || !params.has(spec.name)) continue;
+    const std::string& file = params.string(spec.name);
+    std::error_code ec;
+    if (!file.empty() && !std::filesystem::exists(file, ec)) {
+      diagnostics.add(where, instance + ".params." + spec.name,
+                      fmt::format("{} '{}': parameter '{}' names {}, which does not exist", to_string(kind), plugin, spec.name,
+                                  file));
+    }
+  }
+}
+
+void check_paths(const PipelineSpec& spec, const PluginRegistry& registry, Diagnostics& diagnostics) {
+  for (const NodeSpec& node : spec.nodes) {
+    for (const PluginUse& use : node.layers) check_path(PluginKind::kLayer, use.plugin, use.params, use.instance, use.where, registry, diagnostics);
+    for (const auto& [id, use] : node.predictors)
+      check_path(PluginKind::kPredictor, use.plugin, use.params, use.instance, use.where, registry, diagnostics);
+    for (const TermUse& use : node.terms) check_path(PluginKind::kTerm, use.plugin, use.params, use.instance, use.where, registry, diagnostics);
+    if (!node.plugin.empty()) {
+      for (const RegisteredPlugin* p : registry.find_by_name(node.plugin)) {
+        check_path(p->descriptor.kind, node.plugin, node.params, "nodes." + node.id, node.where, registry, diagnostics);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int run_validate(const GlobalOptions& options, const std::vector<std::string>& files, const std::vector<std::string>& sets,
@@ -50,8 +82,8 @@ int run_validate(const GlobalOptions& options, const std::vector<std::string>& f
         file_diagnostics.add({path, 1, 1}, "",
                              "not a hanav file: expected `hanav_pipeline: 1`, `hanav_scenario: 1`, `hanav_robot: 1` or a "
                              "map_server map (image, resolution, origin)");
-      } else {
-        validate_pipeline(*file, registry, file_diagnostics);
+      } else if (const auto spec = validate_pipeline(*file, registry, file_diagnostics)) {
+        check_paths(*spec, registry, file_diagnostics);
       }
     }
     nlohmann::json problems = nlohmann::json::array();

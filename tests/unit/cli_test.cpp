@@ -283,6 +283,15 @@ TEST(Cli, ValidateKnowsRobotProfilesAndMapsAndTheWrongKindOfFileIsOneLine) {
   EXPECT_NE(bad.out.find("'max_vel_x' = -3 is out of range"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("nothere.pgm: cannot open image file"), std::string::npos) << bad.out;
 
+  const Result missing_map = run("validate " + kSource +
+                                  "/configs/pipelines/cohan.yaml --set nodes.global_costmap.layers.0.params.map=/nowhere/map.yaml");
+  EXPECT_EQ(missing_map.exit_code, 1) << missing_map.out;
+  EXPECT_NE(missing_map.out.find("cohan.yaml:19:"), std::string::npos) << "located: " << missing_map.out;
+  EXPECT_NE(missing_map.out.find("parameter 'map' names /nowhere/map.yaml, which does not exist (key "
+                                 "'nodes.global_costmap.layers.0.params.map')"),
+            std::string::npos)
+      << missing_map.out;
+
   const Result pipeline_as_scenario = run("run " + kSource + "/configs/pipelines/cohan.yaml");
   EXPECT_EQ(pipeline_as_scenario.exit_code, 2);
   EXPECT_NE(pipeline_as_scenario.out.find("this is a pipeline file (hanav_pipeline: 1), not a scenario"), std::string::npos)
