@@ -6,12 +6,14 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <optional>
 #include <fstream>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <thread>
 
 #include "framework/app/commands.hpp"
@@ -113,6 +115,26 @@ Status write_file(const std::filesystem::path& file, const std::string& text) {
   return out ? Status::ok() : Status::invalid(fmt::format("{}: cannot write the file", file.string()));
 }
 
+constexpr const char* kEvalMarker = ".hanav_eval";
+
+// Removes the folders under `dir` that are neither in `keep` nor above one of them.
+void remove_stale_runs(const std::filesystem::path& dir, const std::set<std::filesystem::path>& keep) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> children;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_directory(ec)) children.push_back(e.path().lexically_normal());
+  for (const std::filesystem::path& child : children) {
+    if (keep.count(child) != 0) continue;
+    const std::string prefix = child.string() + "/";
+    const bool above = std::any_of(keep.begin(), keep.end(), [&](const auto& k) { return k.string().rfind(prefix, 0) == 0; });
+    if (above) {
+      remove_stale_runs(child, keep);
+    } else {
+      std::filesystem::remove_all(child, ec);
+    }
+  }
+}
+
 std::string run_folder(const std::string& scenario, const std::string& pipeline, std::uint64_t seed) {
   return fmt::format("runs/{}/{}/seed_{}", scenario, pipeline, seed);
 }
@@ -169,14 +191,15 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
       for (int k = 0; k < eval_options.repetitions; ++k)
         jobs.push_back({s, p, scenarios[s].scenario.run.seed + static_cast<std::uint64_t>(k), !pipelines[s][p].thread_safe});
   const std::filesystem::path out_dir = eval_options.out;
-  // A folder that holds an earlier evaluation: its runs and summaries go first, so the report and
-  // the run folders are this evaluation's only (stale run folders of other scenarios stayed before).
-  if (std::error_code ec; std::filesystem::exists(out_dir / "summary.json", ec)) {
-    log::warn("eval: {} held an earlier evaluation; its runs/, summaries and report are replaced", out_dir.string());
-    for (const char* name : {"runs", "summary.md", "summary.csv", "summary.json", "report.html"})
-      std::filesystem::remove_all(out_dir / name, ec);
-  } else if (std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec)) {
-    log::warn("eval: {} is not empty and holds no evaluation; files with the names eval writes are replaced",
+  // A folder that holds an earlier hanav evaluation (its marker file): once this one has written
+  // its files, the run folders it did not write go, so the folder is this evaluation's only (stale
+  // run folders of other scenarios stayed before). Another non-empty folder is only warned about.
+  const bool earlier = std::filesystem::exists(out_dir / kEvalMarker);
+  if (earlier) {
+    log::warn("eval: {} holds an earlier evaluation; it is replaced (its other run folders go once this one is written)",
+              out_dir.string());
+  } else if (std::error_code ec; std::filesystem::is_directory(out_dir, ec) && !std::filesystem::is_empty(out_dir, ec)) {
+    log::warn("eval: {} is not empty and holds no hanav evaluation; files with the names eval writes are replaced",
               out_dir.string());
   }
   std::vector<Result> results(jobs.size());
@@ -246,6 +269,16 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
       log::error("{}", s.message());
       return 2;
     }
+  }
+  std::set<std::filesystem::path> written;
+  for (const Job& job : jobs) {
+    const LoadedScenario& sc = scenarios[job.scenario];
+    written.insert((out_dir / run_folder(sc.scenario.name, pipelines[job.scenario][job.pipeline].label, job.seed)).lexically_normal());
+  }
+  if (earlier) remove_stale_runs(out_dir / "runs", written);
+  if (Status s = write_file(out_dir / kEvalMarker, "written by hanav eval: an earlier evaluation here is replaced by the next\n");
+      !s) {
+    log::warn("{}", s.message());
   }
   if (eval_options.json) {
     fmt::print("{}\n", json);

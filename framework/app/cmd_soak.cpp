@@ -116,6 +116,8 @@ int run_soak(const GlobalOptions& options, const SoakCommandOptions& soak) {
     log::error("{}: {}", soak.scenario, s.message());
     return 2;
   }
+  // The rows after the last sample (a run that ended between two), so nothing goes uncounted.
+  if (!log.steps.empty() && (windows.empty() || log.end_time > windows.back().t + 1e-9)) request.on_sample(log.end_time, log);
 
   fmt::print("| sim t (s) | wall (s) | resident MiB | steps | cycles | failed cycles | contacts | planner events | humans |\n");
   fmt::print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");

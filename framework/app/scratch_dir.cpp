@@ -9,6 +9,7 @@
 #include <array>
 #include <csignal>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 
 namespace hanav::framework::app {
@@ -24,7 +25,7 @@ std::array<struct sigaction, kSignals.size()> g_previous{};
 // Removes the files of the flat folder `g_folder`, then the folder: open, getdents64, unlinkat,
 // rmdir and close are async-signal-safe (readdir and std::filesystem allocate).
 void remove_folder_from_handler() {
-  const int dir = ::open(g_folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dir = ::open(g_folder, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (dir >= 0) {
     alignas(8) char buffer[8192];
     for (;;) {
@@ -53,9 +54,15 @@ extern "C" void on_fatal_signal(int signal) {
 }  // namespace
 
 ScratchDir::ScratchDir() {
-  path_ = std::filesystem::temp_directory_path() / fmt::format("hanav-{}", static_cast<long>(::getpid()));
+  // A fresh folder of our own (mode 0700, a name nobody could have planted beforehand).
   std::error_code ec;
-  std::filesystem::create_directories(path_, ec);
+  std::string pattern =
+      (std::filesystem::temp_directory_path(ec) / fmt::format("hanav-{}-XXXXXX", static_cast<long>(::getpid()))).string();
+  if (::mkdtemp(pattern.data()) == nullptr) {  // no usable temp folder: the run reports the failed write
+    path_ = std::filesystem::path(pattern).parent_path() / fmt::format("hanav-{}", static_cast<long>(::getpid()));
+    return;
+  }
+  path_ = pattern;
   const std::string text = path_.string();
   if (g_folder[0] != '\0' || text.size() >= sizeof g_folder) return;  // a second one, or a path too long: no handler
   std::memcpy(g_folder, text.c_str(), text.size() + 1);
@@ -72,12 +79,12 @@ ScratchDir::ScratchDir() {
 }
 
 ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);  // first: a signal until the handlers are restored still removes nothing left
   if (g_folder[0] != '\0' && path_ == g_folder) {
     for (std::size_t i = 0; i < kSignals.size(); ++i) ::sigaction(kSignals[i], &g_previous[i], nullptr);
     g_folder[0] = '\0';
   }
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
 }
 
 }  // namespace hanav::framework::app

@@ -1,4 +1,4 @@
-// A process-private scratch folder ($TMPDIR/hanav-PID) for the files a run writes before its
+// A process-private scratch folder ($TMPDIR/hanav-PID-XXXXXX, made by mkdtemp, mode 0700) for the files a run writes before its
 // plugins read them (the scenario's rasterised map). Removed by the destructor, and also when the
 // process is stopped by SIGINT, SIGTERM or SIGHUP while the folder exists (issue #12: a Ctrl-C
 // left it behind): the handler removes the folder's files with raw system calls, which are safe

@@ -112,8 +112,8 @@ class BandPlanner {
  private:
   PlanResult fail(PlanResult result, Status status);
   // One solve of the bound problem behind the guard: a throw, a term's fault or a status that
-  // says failure becomes a Status naming the solver; a success with a non-finite cost is a
-  // numerical failure. kInfeasible is left to the caller (`solved` says so).
+  // says failure (infeasible: kNoSolution; numerical or invalid: kNumericalFailure) becomes a
+  // Status naming the solver; a success with a non-finite cost is a numerical failure.
   Status run_solver(const SolveOptions& options, SolveResult& solved);
   Status build_problem(const PlanRequest& request, double multiplier);  // prepare terms, bind
   void update_human_bands(const PlanRequest& request);                  // after the robot band is set

@@ -139,6 +139,11 @@ Status PluginRegistry::load_library(const fs::path& path) {
     if (d.create == nullptr || d.name.empty()) {
       return Status::invalid(fmt::format("{}: registers a plugin without a name or factory", path.string()));
     }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (registrar.collected[j].kind == d.kind && registrar.collected[j].name == d.name) {
+        return Status::invalid(fmt::format("{}: registers plugin {} twice", path.string(), describe_plugin(d.kind, d.name)));
+      }
+    }
     if (const RegisteredPlugin* existing = find(d.kind, d.name); existing != nullptr) {
       const auto from = std::find_if(library_entry_.begin(), library_entry_.end(),
                                      [&](const auto& e) { return e.first == existing->library_path; });
@@ -150,11 +155,6 @@ Status PluginRegistry::load_library(const fs::path& path) {
                                          describe_plugin(d.kind, d.name),
                                          existing->library_path.empty() ? std::string("the host")
                                                                         : existing->library_path.string()));
-    }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (registrar.collected[j].kind == d.kind && registrar.collected[j].name == d.name) {
-        return Status::invalid(fmt::format("{}: registers plugin {} twice", path.string(), describe_plugin(d.kind, d.name)));
-      }
     }
   }
   bool any = false;
@@ -170,15 +170,14 @@ Status PluginRegistry::load_library(const fs::path& path) {
     any = true;
   }
   libraries_.push_back(canonical);  // also when every plugin was shadowed: not loaded again
-  if (any) library_entry_.emplace_back(canonical, entry_);
+  if (any && entry_ >= 0) library_entry_.emplace_back(canonical, entry_);  // a library named directly shadows nothing
   return Status::ok();
 }
 
 std::vector<Status> PluginRegistry::load_search_path(const PluginSearchPath& path) {
   std::vector<Status> problems;
-  entry_ = -1;
   for (const fs::path& entry : path.entries) {
-    ++entry_;
+    entry_ = next_entry_++;  // never reused: entries of earlier calls stay earlier
     std::error_code ec;
     if (fs::is_directory(entry, ec)) {
       std::vector<fs::path> files;

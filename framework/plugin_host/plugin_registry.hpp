@@ -85,6 +85,7 @@ class PluginRegistry {
   std::vector<std::filesystem::path> libraries_;  // canonical paths already loaded
   // While load_search_path runs: the entry being loaded, and the entry each library came from.
   int entry_ = -1;
+  int next_entry_ = 0;
   std::vector<std::pair<std::filesystem::path, int>> library_entry_;
 };
 

@@ -267,11 +267,18 @@ TEST(Robustness, ASignalledRunRemovesItsScratchFolder) {
       ::_exit(127);
     }
     ::close(devnull);
-    const fs::path scratch = tmp / ("hanav-" + std::to_string(pid));
-    const fs::path map = scratch / "open_space_map.yaml";
+    // $TMPDIR/hanav-PID-XXXXXX: the one folder there.
+    const std::string prefix = "hanav-" + std::to_string(pid) + "-";
+    fs::path scratch;
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (!fs::exists(map) && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    EXPECT_TRUE(fs::exists(map)) << "the run wrote no map into " << scratch;
+    while (std::chrono::steady_clock::now() < end) {
+      for (const auto& e : fs::directory_iterator(tmp))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) scratch = e.path();
+      if (!scratch.empty() && fs::exists(scratch / "open_space_map.yaml")) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_FALSE(scratch.empty()) << "no " << prefix << "* folder in " << tmp;
+    EXPECT_TRUE(fs::exists(scratch / "open_space_map.yaml")) << "the run wrote no map into " << scratch;
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // in the episode loop (each cycle sleeps 50 ms)
     ::kill(pid, sig);
     int status = 0;

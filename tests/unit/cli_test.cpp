@@ -259,10 +259,19 @@ TEST(Cli, EvalIntoAFolderOfAnEarlierEvaluationReplacesItsRuns) {
   fs::create_directories(out / "runs" / "stale_scenario");  // as if an earlier eval had run another scenario
   const Result again = run(args);
   EXPECT_EQ(again.exit_code, 0) << again.out;
-  EXPECT_NE(again.out.find("held an earlier evaluation; its runs/, summaries and report are replaced"), std::string::npos)
-      << again.out;
+  EXPECT_NE(again.out.find("holds an earlier evaluation; it is replaced"), std::string::npos) << again.out;
   EXPECT_FALSE(fs::exists(out / "runs" / "stale_scenario"));
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "runs" / "open_space" / "teb_baseline" / "seed_1" / "steps.csv")) << "this evaluation's run stays";
+  // A folder of someone else's (no marker): only warned about, nothing of theirs removed.
+  const fs::path theirs = fs::path(::testing::TempDir()) / "cli_eval_theirs";
+  fs::remove_all(theirs);
+  fs::create_directories(theirs / "runs" / "their_results");
+  std::ofstream(theirs / "summary.json") << "[]";
+  const Result foreign = run("eval " + kSource + "/configs/scenarios/open_space.yaml --repetitions 1 --out " + theirs.string());
+  EXPECT_EQ(foreign.exit_code, 0) << foreign.out;
+  EXPECT_NE(foreign.out.find("holds no hanav evaluation"), std::string::npos) << foreign.out;
+  EXPECT_TRUE(fs::exists(theirs / "runs" / "their_results"));
 }
 
 // Issue #13: `validate` knows every file hanav reads (robot profiles, map_server maps), and a

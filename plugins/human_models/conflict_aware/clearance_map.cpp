@@ -108,12 +108,12 @@ std::shared_ptr<const Costmap> shared_clearance(const Costmap& map, double radiu
 }
 
 void ClearanceMap::update(const Costmap& map, double radius, double clearance, int wall_cost) {
+  if (!stamped_.empty()) restore();  // stamps a throwing planner left: plans start from the plain map
   // The same source is the same map: the simulator's static map is not changed in place.
   if (base_ != nullptr && source_ == map.cells().data() && source_geometry_ == map.geometry() && radius_ == radius &&
       clearance_ == clearance && wall_cost_ == wall_cost) {
     return;
   }
-  restore();
   base_ = shared_clearance(map, radius, clearance, wall_cost);
   source_ = map.cells().data();
   source_geometry_ = map.geometry();
@@ -122,20 +122,40 @@ void ClearanceMap::update(const Costmap& map, double radius, double clearance, i
   wall_cost_ = wall_cost;
 }
 
+namespace {
+
+// The thread's scratch copy for stamps. `owner` is the ClearanceMap whose stamps are in it (null:
+// it equals `from`); a map that left stamps behind (a planner that threw before restore) loses
+// them to the next one, which copies afresh.
+struct Scratch {
+  std::shared_ptr<const Costmap> from;  // held, so that another map cannot take its address
+  Costmap map;
+  const ClearanceMap* owner = nullptr;
+};
+
+Scratch& thread_scratch() {
+  thread_local Scratch scratch;
+  return scratch;
+}
+
+}  // namespace
+
+ClearanceMap::~ClearanceMap() { restore(); }
+
+const Costmap& ClearanceMap::costmap() const {
+  if (!stamped_.empty() && thread_scratch().owner == this) return thread_scratch().map;
+  return *base_;
+}
+
 void ClearanceMap::stamp_disc(double x, double y, double radius) {
   restore();
   if (!built() || !(radius > 0.0) || !std::isfinite(x) || !std::isfinite(y)) return;
-  // The thread's scratch copy; it equals its base whenever nobody has stamps in it.
-  struct Scratch {
-    std::shared_ptr<const Costmap> from;  // held, so that another map cannot take its address
-    Costmap map;
-  };
-  thread_local Scratch scratch;
-  if (scratch.from != base_) {
+  Scratch& scratch = thread_scratch();
+  if (scratch.from != base_ || (scratch.owner != nullptr && scratch.owner != this)) {
     scratch.map = *base_;
     scratch.from = base_;
   }
-  scratch_ = &scratch.map;
+  scratch.owner = this;
   Costmap& own = scratch.map;
   const GridGeometry& g = own.geometry();
   const double r = std::min(radius, 100.0);
@@ -159,9 +179,12 @@ void ClearanceMap::stamp_disc(double x, double y, double radius) {
 }
 
 void ClearanceMap::restore() {
-  if (scratch_ == nullptr) return;
-  std::vector<std::uint8_t>& cells = scratch_->cells();
-  for (const auto& [i, value] : stamped_) cells[i] = value;
+  Scratch& scratch = thread_scratch();
+  if (scratch.owner == this) {  // else another map has taken the scratch and copied afresh
+    std::vector<std::uint8_t>& cells = scratch.map.cells();
+    for (const auto& [i, value] : stamped_) cells[i] = value;
+    scratch.owner = nullptr;
+  }
   stamped_.clear();
 }
 

@@ -30,10 +30,16 @@ namespace hanav::plugins::human_models {
 
 class ClearanceMap {
  public:
+  ClearanceMap() = default;
+  ~ClearanceMap();  // puts back stamps left in the thread's scratch copy
+  ClearanceMap(const ClearanceMap&) = delete;
+  ClearanceMap& operator=(const ClearanceMap&) = delete;
   // Takes the shared map of `map` and these settings, building it if no human holds it yet;
   // nothing when it already has it.
   void update(const Costmap& map, double radius, double clearance, int wall_cost);
-  [[nodiscard]] const Costmap& costmap() const { return stamped_.empty() ? *base_ : *scratch_; }
+  // The shared map, or the thread's scratch copy while this map's stamps are in it. Call update()
+  // first.
+  [[nodiscard]] const Costmap& costmap() const;
   [[nodiscard]] bool built() const { return base_ != nullptr; }
   // Marks the cells whose centre lies within `radius` of (x, y) lethal (an agent in the way, for one
   // plan) until restore() puts them back. Allocates only when the disc outgrows earlier ones (and
@@ -43,7 +49,6 @@ class ClearanceMap {
 
  private:
   std::shared_ptr<const Costmap> base_;
-  Costmap* scratch_ = nullptr;  // the thread's scratch copy of *base_ while stamped_ is not empty
   std::vector<std::pair<std::size_t, std::uint8_t>> stamped_;
   const std::uint8_t* source_ = nullptr;  // what base_ was taken for
   GridGeometry source_geometry_;

@@ -147,6 +147,34 @@ TEST(ClearanceMap, HumansShareOneMapAndStampOnlyTheirOwnView) {
   a.restore();
 }
 
+// A planner that throws between stamp and restore must not leave its disc for anyone else.
+TEST(ClearanceMap, StampsLeftBehindReachNobodyElse) {
+  hanav::Costmap map = hanav::testing::open_map(4, 2, 0.1);
+  ClearanceMap b;
+  b.update(map, 0.3, 0.5, hanav::cost::kLethal);
+  {
+    ClearanceMap a;
+    a.update(map, 0.3, 0.5, hanav::cost::kLethal);
+    a.stamp_disc(2.0, 1.0, 0.2);  // ... and no restore()
+    a.update(map, 0.3, 0.5, hanav::cost::kLethal);  // its next plan starts from the plain map
+    EXPECT_EQ(a.costmap().at(20, 10), 0);
+    a.stamp_disc(2.0, 1.0, 0.2);
+  }  // destroyed with its stamp in: put back
+  b.stamp_disc(1.0, 1.0, 0.1);
+  EXPECT_EQ(b.costmap().at(20, 10), 0) << "a's disc is not in b's view";
+  EXPECT_EQ(b.costmap().at(10, 10), hanav::cost::kLethal);
+  b.restore();
+  ClearanceMap c;
+  c.update(map, 0.3, 0.5, hanav::cost::kLethal);
+  c.stamp_disc(3.0, 1.0, 0.1);
+  b.stamp_disc(1.0, 1.0, 0.1);  // takes the scratch over: c's stamp is dropped from it
+  EXPECT_EQ(b.costmap().at(30, 10), 0);
+  EXPECT_EQ(c.costmap().at(30, 10), 0) << "c's view is the shared map again";
+  c.restore();  // does not write into b's copy
+  EXPECT_EQ(b.costmap().at(10, 10), hanav::cost::kLethal);
+  b.restore();
+}
+
 TEST(ClearanceMap, AMapMadeAfterAnotherIsNeverTakenForIt) {
   // Maps made one after another (scenarios in one process) may get the same address.
   for (int round = 0; round < 4; ++round) {
