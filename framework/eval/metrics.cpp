@@ -213,6 +213,17 @@ Status check_episode_log(const sim::EpisodeLog& log) {
   return Status::invalid(message);
 }
 
+std::string outcome_text(bool success, int collisions, const std::string& end_reason) {
+  if (success) return end_reason.empty() ? std::string("success") : fmt::format("success ({})", end_reason);
+  std::string why = collisions > 0 ? fmt::format("{} contact{}", collisions, collisions == 1 ? "" : "s") : std::string();
+  if (!end_reason.empty()) why += (why.empty() ? "" : "; ") + end_reason;
+  return why.empty() ? std::string("failure") : "failure: " + why;
+}
+
+std::string outcome_text(const sim::EpisodeLog& log) {
+  return outcome_text(reached_goal(log), static_cast<int>(log.contacts.size()), log.end_reason);
+}
+
 EpisodeMetrics compute_metrics(const sim::EpisodeLog& log, const sim::EpisodeLog* without_robot) {
   EpisodeMetrics m;
   m.collisions = static_cast<int>(log.contacts.size());

@@ -99,6 +99,12 @@ Status check_episode_log(const sim::EpisodeLog& log);
 // `without_robot`: the same scenario and seed run without the robot (for human_delay), or null.
 EpisodeMetrics compute_metrics(const sim::EpisodeLog& log, const sim::EpisodeLog* without_robot);
 
+// The run's outcome in one line, for headers: "success (goal reached at 14.95 s)", or "failure:
+// 1 contact; goal reached at 12.30 s", "failure: timeout after 60.0 s" (issue #13: a run that
+// reached its goal through a contact said "goal reached").
+std::string outcome_text(bool success, int collisions, const std::string& end_reason);
+std::string outcome_text(const sim::EpisodeLog& log);
+
 // Every numeric metric in a fixed order, under its metrics.md key; nested ones flattened:
 //   time_to_goal, path_length, path_efficiency, min_human_distance, min_clearance, mean_clearance,
 //   intimate_pct, personal_pct, social_pct, min_ttc, ttc_below_5s_pct, time_not_moving, mean_jerk,

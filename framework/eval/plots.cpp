@@ -119,7 +119,7 @@ double tick_step(double range, int target) {
 }
 
 std::string title_of(const sim::EpisodeLog& log) {
-  return escape_xml(fmt::format("{} / {} / seed {}", log.scenario, log.pipeline, log.seed));
+  return escape_xml(fmt::format("{} / {} / seed {}: {}", log.scenario, log.pipeline, log.seed, outcome_text(log)));
 }
 
 std::string svg_open(double width, double height, const std::string& escaped_title) {

@@ -61,8 +61,9 @@ void summary_table(std::string& html, const std::vector<GroupSummary>& groups, c
 void run_section(std::string& html, const ReportRun& run) {
   const RunRecord& r = run.record;
   const EpisodeMetrics& m = r.metrics;
-  html += fmt::format("<div class=\"run\">\n<h3>{} / {} / seed {}</h3>\n<p>End: <code>{}</code>{}{}</p>\n",
-                      escape_xml(r.scenario), escape_xml(r.pipeline), r.seed, escape_xml(r.end),
+  html += fmt::format("<div class=\"run\">\n<h3>{} / {} / seed {}: {}</h3>\n<p>End: <code>{}</code>{}{}</p>\n",
+                      escape_xml(r.scenario), escape_xml(r.pipeline), r.seed,
+                      escape_xml(outcome_text(m.success, m.collisions, run.end_reason)), escape_xml(r.end),
                       run.end_reason.empty() ? "" : " — ", escape_xml(run.end_reason));
   html += "<div class=\"scroll\"><table>\n<tr><th class=\"name\">metric</th><th>value</th></tr>\n";
   html += fmt::format("<tr><td class=\"name\">success</td><td>{}</td></tr>\n", m.success ? "yes" : "no");

@@ -73,9 +73,19 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
   log.goal = sc.robot.goal;
   log.robot_present = request.robot_present;
 
-  // The pipeline, its runner and the base.
+  // The pipeline, its runner and the base. Without the robot no cycle runs: the sinks and sources
+  // are left out, so human_delay's companion run publishes nothing and truncates no log file (a
+  // `run_log` sink was re-created, emptying the robot run's CSV; a DDS sink showed a second writer).
+  const PipelineSpec* spec = request.pipeline;
+  PipelineSpec cycle_free;
+  if (!request.robot_present) {
+    cycle_free = *request.pipeline;
+    std::erase_if(cycle_free.nodes, [](const NodeSpec& n) { return n.kind == NodeKind::kSink || n.kind == NodeKind::kSource; });
+    std::erase_if(cycle_free.order, [&](const std::string& id) { return cycle_free.node(id) == nullptr; });
+    spec = &cycle_free;
+  }
   std::unique_ptr<Pipeline> pipeline;
-  if (Status s = Pipeline::build(*request.pipeline, *request.registry, pipeline); !s) return s;
+  if (Status s = Pipeline::build(*spec, *request.registry, pipeline); !s) return s;
   std::unique_ptr<PipelineRunner> runner;
   if (Status s = PipelineRunner::create(*pipeline, RunnerSettings{}, runner); !s) return s;
   const optim::BandPlannerSettings& planner_settings = runner->band_planner().settings();

@@ -311,3 +311,17 @@ TEST(Cli, ValidateKnowsRobotProfilesAndMapsAndTheWrongKindOfFileIsOneLine) {
   EXPECT_NE(scenario_as_pipeline.out.find("this is a scenario file (hanav_scenario: 1), not a pipeline"), std::string::npos)
       << scenario_as_pipeline.out;
 }
+
+// human_delay's companion run (the humans without the robot) builds no sinks: a run_log file holds
+// the robot's run (it was re-created by the companion and left with its header alone).
+TEST(Cli, ARunLogSinkKeepsTheRobotsRun) {
+  const fs::path csv = fs::path(::testing::TempDir()) / "cli_run_log.csv";
+  fs::remove(csv);
+  const Result r = run("run " + kSource + "/configs/scenarios/open_space.yaml --set 'pipeline.nodes.log={kind: sink, plugin: "
+                       "run_log, params: {path: " + csv.string() + "}}'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(csv);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_GT(lines, 100) << "one row per planning cycle of the 15 s run";
+}

@@ -259,7 +259,8 @@ TEST(EvalReport, SelfContainedEscapedAndLinksTheFigures) {
   EXPECT_EQ(count(html, "<img "), 2U);                   // the second run has no time series
   EXPECT_NE(html.find("<img src=\"runs/5/trajectory.svg\""), std::string::npos);
   EXPECT_NE(html.find("<a href=\"runs/5\">runs/5</a>"), std::string::npos);
-  EXPECT_NE(html.find("<h3>&lt;b&gt;corridor&lt;/b&gt; / a&amp;b / seed 5</h3>"), std::string::npos);
+  // The header says the outcome and why (issue #13), escaped.
+  EXPECT_NE(html.find("<h3>&lt;b&gt;corridor&lt;/b&gt; / a&amp;b / seed 5: failure: robot &lt;stuck&gt;</h3>"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_NE(html.find("<th>Path Length (m)</th><th>Total Time (s)</th><th>Min HRDist (m)</th>"), std::string::npos);
@@ -276,4 +277,12 @@ TEST(EvalReport, RelativeReferences) {
   EXPECT_FALSE(ev::is_relative_reference("//host/b.svg"));
   EXPECT_FALSE(ev::is_relative_reference("https://host/b.svg"));
   EXPECT_FALSE(ev::is_relative_reference("javascript:alert(1)"));
+}
+
+// A run that reached its goal through a contact is a failure, and its header says so (issue #13).
+TEST(EvalOutcome, TheHeaderSaysSuccessOrFailureAndWhy) {
+  EXPECT_EQ(ev::outcome_text(true, 0, "goal reached at 14.95 s"), "success (goal reached at 14.95 s)");
+  EXPECT_EQ(ev::outcome_text(false, 1, "goal reached at 12.30 s"), "failure: 1 contact; goal reached at 12.30 s");
+  EXPECT_EQ(ev::outcome_text(false, 3, ""), "failure: 3 contacts");
+  EXPECT_EQ(ev::outcome_text(false, 0, "timeout after 60.0 s"), "failure: timeout after 60.0 s");
 }
