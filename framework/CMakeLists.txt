@@ -9,6 +9,7 @@ add_library(hanav_framework STATIC
   config/param_validation.cpp
   config/robot_profile.cpp
   config/node_schemas.cpp
+  config/node_order.cpp
   config/pipeline.cpp
   costmap/layered_costmap.cpp
   optim/band.cpp

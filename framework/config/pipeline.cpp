@@ -4,12 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
-#include <queue>
 #include <set>
 #include <vector>
 
+#include "framework/config/node_order.hpp"
 #include "framework/config/param_validation.hpp"
 #include "framework/config/robot_profile.hpp"
 #include "hanav/world.hpp"
@@ -133,7 +132,7 @@ class PipelineValidator {
     if (const auto v = root["nodes"]) parse_nodes(v);
     // Graph problems are reported together with the others; sorting needs a clean graph.
     const bool structure_ok = diagnostics_.size() == before;
-    if (check_graph() && structure_ok) topological_sort();
+    if (check_graph() && structure_ok) order_nodes(spec_, diagnostics_);
     if (diagnostics_.size() != before) return std::nullopt;
     return std::move(spec_);
   }
@@ -523,60 +522,6 @@ class PipelineValidator {
                                                    source, fmt::join(names, ", ")));
       }
     }
-  }
-
-  // Kahn's algorithm; ties broken by file order so the order is deterministic: the ready node
-  // first in the file goes next (a min-heap of file positions). O((nodes + inputs) log nodes).
-  void topological_sort() {
-    const std::size_t count = spec_.nodes.size();
-    std::map<std::string, std::size_t> position;
-    for (std::size_t i = 0; i < count; ++i) position[spec_.nodes[i].id] = i;
-    std::vector<int> pending(count, 0);                 // inputs not yet ordered
-    std::vector<std::vector<std::size_t>> users(count);  // the nodes that take each node as an input
-    for (std::size_t i = 0; i < count; ++i) {
-      for (const auto& in : spec_.nodes[i].inputs) {
-        ++pending[i];
-        users[position.at(in.second)].push_back(i);
-      }
-    }
-    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
-    for (std::size_t i = 0; i < count; ++i)
-      if (pending[i] == 0) ready.push(i);
-    std::set<std::string> done;
-    while (!ready.empty()) {
-      const std::size_t next = ready.top();
-      ready.pop();
-      done.insert(spec_.nodes[next].id);
-      spec_.order.push_back(spec_.nodes[next].id);
-      for (std::size_t user : users[next])
-        if (--pending[user] == 0) ready.push(user);
-    }
-    if (done.size() < count) report_cycle(by_id_, done);
-  }
-
-  void report_cycle(const std::map<std::string, const NodeSpec*>& by_id, const std::set<std::string>& done) {
-    // Walk inputs from any unfinished node until a node repeats: that is a cycle.
-    const NodeSpec* start = nullptr;
-    for (const auto& n : spec_.nodes)
-      if (!done.count(n.id)) { start = &n; break; }
-    std::vector<std::string> walk;
-    std::set<std::string> walked;
-    const NodeSpec* cur = start;
-    while (walked.insert(cur->id).second) {
-      walk.push_back(cur->id);
-      for (const auto& in : cur->inputs) {
-        if (!done.count(in.second)) {
-          cur = by_id.at(in.second);
-          break;
-        }
-      }
-    }
-    const auto begin = std::find(walk.begin(), walk.end(), cur->id);
-    std::vector<std::string> cycle(begin, walk.end());
-    cycle.push_back(cur->id);
-    std::reverse(cycle.begin(), cycle.end());
-    diagnostics_.add(cur->where, "nodes." + cur->id + ".inputs",
-                     fmt::format("the node inputs form a cycle: {}", fmt::join(cycle, " -> ")));
   }
 
   const YamlFile& file_;
