@@ -122,3 +122,8 @@ hanav_unit_test(cli_robustness_test unit/cli_robustness_test.cpp)
 add_dependencies(cli_robustness_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm
                  hanav_velocity hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle
                  hanav_dynamic_obstacle)
+# Issue #13's episode player in headless Chromium (installed by tools/deps.sh): plays pages that
+# `hanav run --out` and `hanav view` wrote, checks the page's state and a screenshot.
+add_test(NAME player_browser_test
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/player_browser_test.sh $<TARGET_FILE:hanav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(player_browser_test PROPERTIES LABELS browser TIMEOUT 300)

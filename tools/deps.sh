@@ -8,6 +8,7 @@ HANAV_DEBIAN_PACKAGES=(
   libboost-dev libboost-filesystem-dev libeigen3-dev coinor-libipopt-dev libceres-dev
   libyaml-cpp-dev libfmt-dev cyclonedds-dev cyclonedds-tools libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev python3
+  chromium  # the episode player's browser test (tests/browser/)
 )
 # The fuzz targets only (tests/fuzz/run.sh): clang with libFuzzer and the sanitizer runtimes.
 HANAV_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)

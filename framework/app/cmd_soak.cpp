@@ -106,6 +106,9 @@ int run_soak(const GlobalOptions& options, const SoakCommandOptions& soak) {
     log.cycles.clear();
     log.plan_knots.clear();
     log.beliefs.clear();
+    log.global_paths.clear();
+    log.global_path_points.clear();
+    log.costmaps.clear();
     log.contacts.clear();
     log.planner_events.clear();
     w.resident_mib = resident_mib();

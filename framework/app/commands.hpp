@@ -67,6 +67,14 @@ struct SoakCommandOptions {
 };
 int run_soak(const GlobalOptions& options, const SoakCommandOptions& soak);
 
+struct ViewCommandOptions {
+  std::string run_dir;
+  std::string out;  // empty: RUN_DIR/player.html
+};
+// Writes the episode player page of a run folder (framework/eval/player.hpp); exit 2 when the
+// folder is not a run folder.
+int run_view(const ViewCommandOptions& view);
+
 struct EvalCommandOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> pipelines;  // empty: each scenario's run.pipeline

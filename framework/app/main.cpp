@@ -139,6 +139,11 @@ int main(int argc, char** argv) {
                        "(rows labelled pipeline/NAME); repeatable");
   eval_cmd->add_flag("--json", evaluation.json, "summary.json on standard output");
 
+  hanav::framework::app::ViewCommandOptions view;
+  auto* view_cmd = app.add_subcommand("view", "write the episode player page of a run folder (play, step, seek; no network)");
+  view_cmd->add_option("run_dir", view.run_dir, "a run folder (from hanav run --out DIR or hanav eval)")->required();
+  view_cmd->add_option("--out", view.out, "the page to write (default: RUN_DIR/player.html)");
+
   hanav::framework::app::PredictCommandOptions prediction;
   auto* predict_cmd = app.add_subcommand(
       "predict", "human path predictors on ETH/UCY files: ADE / FDE with 8 observed and 12 predicted samples (0.4 s)");
@@ -165,6 +170,7 @@ int main(int argc, char** argv) {
   bench_cmd->footer("Example: hanav bench --solver lm --solver ceres --problem straight");
   run_cmd->footer("Example: hanav run configs/scenarios/narrow_corridor_insisting.yaml --pipeline configs/pipelines/cohan.yaml --out run1");
   soak_cmd->footer("Example: hanav soak configs/scenarios/crowd_hall.yaml --set crowd.count=30 --duration 300");
+  view_cmd->footer("Example: hanav view run1 && xdg-open run1/player.html");
   eval_cmd->footer("Example: hanav eval configs/scenarios/open_space.yaml configs/scenarios/narrow_corridor.yaml --pipeline configs/pipelines/cohan.yaml --pipeline configs/pipelines/teb_baseline.yaml --repetitions 10 --out eval");
   predict_cmd->footer("Example: hanav predict configs/scenarios/data/eth_ucy/*.txt --predictor constant_velocity --predictor goal_bayes");
   live_cmd->footer("Example: hanav live configs/pipelines/cohan.yaml --start 1.5 2 0 --goal 2.5 2 0 --stop-at-goal");
@@ -213,6 +219,7 @@ int main(int argc, char** argv) {
     return hanav::framework::app::run_soak(global, soak);
   }
   if (eval_cmd->parsed()) return hanav::framework::app::run_eval(global, evaluation);
+  if (view_cmd->parsed()) return hanav::framework::app::run_view(view);
   if (predict_cmd->parsed()) return hanav::framework::app::run_predict(global, prediction);
   if (live_cmd->parsed()) return hanav::framework::app::run_live(global, live);
   return 2;

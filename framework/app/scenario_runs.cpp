@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 
 #include "framework/eval/log_io.hpp"
+#include "framework/eval/player.hpp"
 #include "framework/eval/plots.hpp"
 #include "framework/eval/summary.hpp"
+#include "framework/render/map_svg.hpp"
 #include "hanav/solver.hpp"
 
 namespace hanav::framework::app {
@@ -104,29 +105,25 @@ Status run_once(const LoadedScenario& loaded, const PipelineSpec& pipeline, cons
   return Status::ok();
 }
 
-namespace {
-
-Status write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) return Status::invalid(fmt::format("{}: cannot write the file", file.string()));
-  return Status::ok();
-}
-
-}  // namespace
-
 Status write_run_files(const RunOutcome& outcome, const Costmap& map, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Status::invalid(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
   if (Status s = eval::write_log_files(outcome.log, dir); !s) return s;
-  if (Status s = write_text(dir / "metrics.json", eval::episode_metrics_json(outcome.metrics)); !s) return s;
-  if (Status s = write_text(dir / "timeseries.svg", eval::timeseries_svg(outcome.log)); !s) return s;
+  if (Status s = eval::write_text_file(dir / "metrics.json", eval::episode_metrics_json(outcome.metrics)); !s) return s;
+  if (Status s = eval::write_text_file(dir / "timeseries.svg", eval::timeseries_svg(outcome.log)); !s) return s;
   if (!outcome.log.beliefs.empty()) {
-    if (Status s = write_text(dir / "beliefs.svg", eval::beliefs_svg(outcome.log)); !s) return s;
+    if (Status s = eval::write_text_file(dir / "beliefs.svg", eval::beliefs_svg(outcome.log)); !s) return s;
   }
-  return write_text(dir / "trajectory.svg", eval::trajectory_svg(outcome.log, map));
+  if (Status s = eval::write_text_file(dir / "trajectory.svg", eval::trajectory_svg(outcome.log, map)); !s) return s;
+  if (Status s = eval::write_text_file(dir / "run.json", eval::run_json(outcome.log, map)); !s) return s;
+  if (map.size_x() > 0 && map.size_y() > 0) {
+    const std::vector<std::uint8_t> png = render::costmap_png(map);
+    if (Status s = eval::write_text_file(dir / "map.png", std::string(png.begin(), png.end())); !s) return s;
+  }
+  std::string player;
+  if (Status s = eval::player_html(dir, player); !s) return s;
+  return eval::write_text_file(dir / "player.html", player);
 }
 
 }  // namespace hanav::framework::app

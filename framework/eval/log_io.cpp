@@ -11,7 +11,10 @@
 #include <tuple>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "framework/eval/text.hpp"
+#include "framework/render/png.hpp"
 
 namespace hanav::framework::eval {
 
@@ -120,6 +123,56 @@ std::string beliefs_csv(const sim::EpisodeLog& log) {
   return out;
 }
 
+std::string global_plan_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,knot,x,y,theta\n";
+  for (const sim::GlobalPathSample& g : log.global_paths) {
+    const std::size_t begin = std::min<std::size_t>(g.begin, log.global_path_points.size());
+    const std::size_t end = std::min<std::size_t>(begin + g.count, log.global_path_points.size());
+    for (std::size_t i = begin; i < end; ++i) {
+      const Pose2D& p = log.global_path_points[i];
+      out += fmt::format("{},{},{},{},{}\n", num(g.t), i - begin, num(p.x), num(p.y), num(p.theta));
+    }
+  }
+  return out;
+}
+
+std::string costmaps_csv(const sim::EpisodeLog& log) {
+  std::string out = "t,name,origin_x,origin_y,resolution,size_x,size_y,png_base64\n";
+  for (const sim::CostmapSample& c : log.costmaps) {
+    out += fmt::format("{},{},{},{},{},{},{},{}\n", num(c.t), csv_field(c.name), num(c.geometry.origin_x),
+                       num(c.geometry.origin_y), num(c.geometry.resolution), c.geometry.size_x, c.geometry.size_y,
+                       render::base64(c.png));
+  }
+  return out;
+}
+
+std::string run_json(const sim::EpisodeLog& log, const Costmap& map) {
+  const auto pose = [](const Pose2D& p) { return nlohmann::json{{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; };
+  nlohmann::json doc;
+  doc["format"] = "hanav-run";
+  doc["version"] = 1;
+  doc["scenario"] = log.scenario;
+  doc["pipeline"] = log.pipeline;
+  doc["seed"] = log.seed;
+  doc["sim_dt"] = log.sim_dt;
+  doc["timeout"] = log.timeout;
+  doc["robot_radius"] = log.robot_radius;
+  doc["start"] = pose(log.start);
+  doc["goal"] = pose(log.goal);
+  doc["xy_goal_tolerance"] = log.xy_goal_tolerance;
+  doc["end"] = sim::to_string(log.end);
+  doc["end_time"] = log.end_time;
+  doc["end_reason"] = log.end_reason;
+  if (map.size_x() > 0 && map.size_y() > 0) {
+    const GridGeometry& g = map.geometry();
+    doc["map"] = {{"file", "map.png"}, {"origin_x", g.origin_x}, {"origin_y", g.origin_y},
+                  {"resolution", g.resolution}, {"size_x", g.size_x}, {"size_y", g.size_y}};
+  } else {
+    doc["map"] = nullptr;
+  }
+  return doc.dump(2) + "\n";
+}
+
 Status write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (!file) return Status::invalid(path.string() + ": cannot create the file (" + std::strerror(errno) + ")");
@@ -138,7 +191,9 @@ Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& 
                                                        {"events.csv", events_csv(log)},
                                                        {"timing.csv", timing_csv(log)},
                                                        {"plans.csv", plans_csv(log)},
-                                                       {"beliefs.csv", beliefs_csv(log)}};
+                                                       {"beliefs.csv", beliefs_csv(log)},
+                                                       {"global_plan.csv", global_plan_csv(log)},
+                                                       {"costmaps.csv", costmaps_csv(log)}};
   for (const auto& [name, text] : files) {
     if (Status s = write_text_file(folder / name, text); !s) return s;
   }

@@ -10,6 +10,12 @@
 //               banded: the ids planned jointly, space-separated; reason: the mode policy's line)
 //   plans.csv   t,band,knot,x,y,theta,knot_t   every cycle's plans: band 0 is the robot's band, any
 //               other value the id of a human with a band; knot_t is s after the cycle's time t
+//   global_plan.csv t,knot,x,y,theta   the global path at the first cycle and whenever it changed
+//   costmaps.csv t,name,origin_x,origin_y,resolution,size_x,size_y,png_base64   each costmap node
+//               every sim::kCostmapLogPeriod s when it changed: the grid as a base64 PNG picture
+//               (free white, lethal black, inflated and human costs blue, unknown grey)
+//   run.json    what the run was: scenario, pipeline, seed, robot radius, start, goal, end and its
+//               reason, the map's geometry (its picture: map.png); written by write_run_files
 // All but timing.csv hold only simulated quantities, printed with a fixed number of decimals, so the
 // same log gives the same bytes on every run and machine (diff them to compare runs). Wall-clock
 // numbers (`cycle_ms`) are only in timing.csv.
@@ -19,6 +25,7 @@
 #include <string>
 
 #include "framework/sim/episode_log.hpp"
+#include "hanav/costmap.hpp"
 #include "hanav/status.hpp"
 
 namespace hanav::framework::eval {
@@ -33,7 +40,12 @@ std::string plans_csv(const sim::EpisodeLog& log);
 // t,human,goal_x,goal_y,probability: the goal posteriors of goal-inferring predictors, per cycle.
 std::string beliefs_csv(const sim::EpisodeLog& log);
 
-// Writes the five files into `folder` (created when missing), replacing older ones.
+std::string global_plan_csv(const sim::EpisodeLog& log);
+std::string costmaps_csv(const sim::EpisodeLog& log);
+// run.json: `map` may be empty (no map entry).
+std::string run_json(const sim::EpisodeLog& log, const Costmap& map);
+
+// Writes the CSV files into `folder` (created when missing), replacing older ones.
 Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& folder);
 
 // Writes `text` to `path` as is (binary, no newline translation); a status naming the file on error.

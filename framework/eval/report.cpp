@@ -94,7 +94,10 @@ void run_section(std::string& html, const ReportRun& run) {
     }
     html += "</ul>\n";
   }
-  if (!run.folder.empty()) html += "<p>Files: " + link(run.folder, run.folder) + "</p>\n";
+  if (!run.folder.empty()) {
+    html += "<p>" + link(run.folder + "/player.html", "▶ play the episode") + " (the planner's bands, costmaps and modes over time) · Files: " +
+            link(run.folder, run.folder) + "</p>\n";
+  }
   html += "<div class=\"figures\">\n";
   for (const auto& [caption, path] :
        {std::pair{"time series", &run.timeseries_svg}, std::pair{"trajectory", &run.trajectory_svg},

@@ -22,7 +22,7 @@ struct ReportRun {
   std::vector<ExpectationResult> expectations;
   std::string timeseries_svg;  // relative paths; empty: not shown
   std::string trajectory_svg;
-  std::string folder;  // the run's folder (CSV files, metrics.json); empty: no link
+  std::string folder;  // the run's folder (CSV files, metrics.json, player.html); empty: no links
   std::string beliefs_svg;  // goal posteriors (goal_bayes runs); empty: not shown
 };
 

@@ -65,6 +65,8 @@ class PipelineRunner {
   // The optimised human bands of the last cycle (t from that cycle).
   [[nodiscard]] const std::vector<HumanPrediction>& human_trajectories() const { return human_trajectories_; }
   [[nodiscard]] const Costmap* global_costmap() const;
+  // Every costmap node with its version after the last cycle (the sinks get the same list).
+  [[nodiscard]] const std::vector<CostmapSnapshot>& costmaps() const { return costmap_snapshots_; }
   // The goal posteriors of goal-inferring predictors in the last cycle.
   [[nodiscard]] const std::vector<GoalBelief>& goal_beliefs() const { return prediction_->beliefs(); }
   // The mode policy's decision of the last cycle (SingleBand, nothing banded, without a policy).

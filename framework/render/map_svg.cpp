@@ -8,7 +8,7 @@
 
 namespace hanav::framework::render {
 
-std::string costmap_png_data_uri(const Costmap& costmap) {
+std::vector<std::uint8_t> costmap_png(const Costmap& costmap) {
   const unsigned w = costmap.size_x();
   const unsigned h = costmap.size_y();
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
@@ -32,7 +32,11 @@ std::string costmap_png_data_uri(const Costmap& costmap) {
       px[2] = b;
     }
   }
-  return "data:image/png;base64," + base64(encode_png(rgb, w, h, 3));
+  return encode_png(rgb, w, h, 3);
+}
+
+std::string costmap_png_data_uri(const Costmap& costmap) {
+  return "data:image/png;base64," + base64(costmap_png(costmap));
 }
 
 std::string costmap_svg(const Costmap& costmap, const std::vector<SvgPath>& paths, const std::vector<SvgMarker>& markers,

@@ -1,6 +1,7 @@
 // SVG picture of a costmap with paths drawn on it (world coordinates, y up).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct SvgMarker {
   std::string colour;
   std::string label;
 };
+
+// The costmap as PNG file bytes, colours as below.
+std::vector<std::uint8_t> costmap_png(const Costmap& costmap);
 
 // The costmap as a PNG data URI ("data:image/png;base64,..."), image row 0 = the largest y, colours
 // as below; for SVGs that draw their own overlays on the map.

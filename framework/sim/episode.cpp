@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -9,12 +10,54 @@
 #include "framework/pipeline/pipeline.hpp"
 #include "framework/pipeline/runner.hpp"
 #include "framework/plugin_host/guard.hpp"
+#include "framework/render/map_svg.hpp"
 #include "framework/sim/contacts.hpp"
 #include "framework/sim/humans.hpp"
 #include "framework/sim/perception.hpp"
 #include "hanav/numeric.hpp"
 
 namespace hanav::framework::sim {
+
+namespace {
+
+// What the episode player shows besides the plans (docs/simulation.md): the global path when it
+// changed, and each costmap node every kCostmapLogPeriod s when its version changed.
+class PlanContextLog {
+ public:
+  void record(double t, const PipelineRunner& runner, EpisodeLog& log) {
+    const Path& path = runner.global_path();
+    if (log.global_paths.empty() || !same(path, last_path_)) {
+      log.global_paths.push_back({t, static_cast<std::uint32_t>(log.global_path_points.size()),
+                                  static_cast<std::uint32_t>(path.size())});
+      log.global_path_points.insert(log.global_path_points.end(), path.begin(), path.end());
+      last_path_ = path;
+    }
+    if (t + 1e-9 < next_costmap_t_) return;
+    next_costmap_t_ = (std::floor(t / kCostmapLogPeriod + 1e-9) + 1.0) * kCostmapLogPeriod;
+    const std::vector<CostmapSnapshot>& maps = runner.costmaps();
+    versions_.resize(maps.size(), 0);
+    logged_.resize(maps.size(), false);
+    for (std::size_t i = 0; i < maps.size(); ++i) {
+      if (maps[i].costmap == nullptr || (logged_[i] && versions_[i] == maps[i].version)) continue;
+      logged_[i] = true;
+      versions_[i] = maps[i].version;
+      log.costmaps.push_back({t, std::string(maps[i].name), maps[i].costmap->geometry(), render::costmap_png(*maps[i].costmap)});
+    }
+  }
+
+ private:
+  static bool same(const Path& a, const Path& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Pose2D& p, const Pose2D& q) {
+      return p.x == q.x && p.y == q.y && p.theta == q.theta;
+    });
+  }
+  Path last_path_;
+  double next_costmap_t_ = 0.0;
+  std::vector<std::uint64_t> versions_;
+  std::vector<bool> logged_;
+};
+
+}  // namespace
 
 Status prepare_world(const scenario::Scenario& scenario, const std::filesystem::path& work_dir, PreparedWorld& out) {
   if (Status s = scenario::world_costmap(scenario.world, out.map); !s) return s;
@@ -130,6 +173,7 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
   Twist2D command;
   PlanningMode mode = PlanningMode::kSingleBand;
   bool planned_once = false;
+  PlanContextLog plan_context;
   std::int64_t steps = 0;
   if (!(dt > 0.0) || !ceil_to_count(sc.run.timeout / dt, scenario::kMaxSteps, steps)) {
     return Status::invalid(fmt::format("run.timeout / run.sim_dt ({} s / {} s) is more than the {} steps a run may have",
@@ -193,6 +237,7 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
         sample_cycle.plan_count = static_cast<std::uint32_t>(log.plan_knots.size()) - sample_cycle.plan_begin;
         for (const GoalBelief& b : runner->goal_beliefs()) log.beliefs.push_back({t, b.human_id, b.goal.x, b.goal.y, b.probability});
         log.cycles.push_back(sample_cycle);
+        plan_context.record(t, *runner, log);
         if (cycle.status.code() == StatusCode::kStalled || cycle.status.code() == StatusCode::kOscillating)
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         // An unreachable goal: the global planner finds no path. An event when it starts, and the

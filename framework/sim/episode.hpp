@@ -37,7 +37,8 @@ struct EpisodeRequest {
   bool robot_present = true;                // false: the humans alone (for human_delay)
   // Called after the steps at 0, sample_every_s, 2 sample_every_s, ... of simulated time with the
   // log so far (`hanav soak` samples memory there and drops the rows of the window: the episode only
-  // appends to steps, humans, cycles, plan_knots and beliefs). Empty: not called.
+  // appends to steps, humans, cycles, plan_knots, beliefs, global_paths, global_path_points
+  // and costmaps). Empty: not called.
   std::function<void(double t, EpisodeLog& log)> on_sample;
   double sample_every_s = 60.0;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hanav/costmap.hpp"
 #include "hanav/status.hpp"
 #include "hanav/types.hpp"
 #include "hanav/world.hpp"
@@ -67,6 +68,25 @@ struct CycleSample {
   std::uint32_t plan_count = 0;
 };
 
+// The global path, logged at the first cycle and whenever the global planner's path changed:
+// global_path_points[begin, begin + count) are its poses (map frame).
+struct GlobalPathSample {
+  double t = 0.0;
+  std::uint32_t begin = 0;
+  std::uint32_t count = 0;
+};
+
+// A costmap node's grid, logged every kCostmapLogPeriod s of simulated time when it changed since
+// its last sample (a static global costmap: once), as a PNG picture (render::costmap_png colours:
+// free white, lethal black, inflated and human costs shaded blue, unknown grey; row 0 the largest y).
+inline constexpr double kCostmapLogPeriod = 1.0;
+struct CostmapSample {
+  double t = 0.0;
+  std::string name;           // the costmap node's id
+  GridGeometry geometry;
+  std::vector<std::uint8_t> png;
+};
+
 // A contact event starts (metrics.md `collisions`): the robot footprint began to overlap a human
 // disc (`object` = the human's id) or an occupied map cell (`object` = 0), checked on the segment
 // swept between two steps.
@@ -122,6 +142,9 @@ struct EpisodeLog {
   std::vector<CycleSample> cycles;
   std::vector<PlanKnot> plan_knots;  // every cycle's robot band and human bands, flat
   std::vector<BeliefSample> beliefs; // every cycle's goal posteriors (goal_bayes), flat
+  std::vector<GlobalPathSample> global_paths;  // when the global path changed
+  std::vector<Pose2D> global_path_points;
+  std::vector<CostmapSample> costmaps;         // every kCostmapLogPeriod s, when changed
   std::vector<ContactEvent> contacts;
   std::vector<PlannerEvent> planner_events;
   std::vector<HumanOutcome> human_outcomes;

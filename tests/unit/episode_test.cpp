@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "framework/app/scenario_runs.hpp"
 #include "framework/app/scratch_dir.hpp"
@@ -83,6 +84,29 @@ TEST_F(EpisodeTest, RobotCrossesTheHallPastAStandingHuman) {
   ASSERT_FALSE(out.log.cycles.empty());
   // 10 Hz planning on 20 Hz simulation.
   EXPECT_NEAR(static_cast<double>(out.log.steps.size()) / out.log.cycles.size(), 2.0, 0.1);
+  // What the player shows besides the plans: the global path from the first cycle on, re-logged
+  // only when it changed, and each costmap node once a second when it changed (the static global
+  // costmap once), as PNG pictures of the node's grid.
+  ASSERT_FALSE(out.log.global_paths.empty());
+  EXPECT_EQ(out.log.global_paths.front().t, out.log.cycles.front().t);
+  EXPECT_LT(out.log.global_paths.size(), out.log.cycles.size());
+  const sim::GlobalPathSample& g = out.log.global_paths.front();
+  ASSERT_GT(g.count, 10u);
+  EXPECT_NEAR(out.log.global_path_points[g.begin + g.count - 1].x, 10.0, 0.1);
+  std::map<std::string, int> per_node;
+  double last_t = -1.0;
+  for (const sim::CostmapSample& c : out.log.costmaps) {
+    ++per_node[c.name];
+    EXPECT_GE(c.t, last_t);
+    last_t = c.t;
+    ASSERT_GT(c.png.size(), 8u);
+    EXPECT_EQ(std::string(c.png.begin() + 1, c.png.begin() + 4), "PNG");
+    EXPECT_GT(c.geometry.size_x, 0u);
+  }
+  ASSERT_EQ(per_node.size(), 2u);  // teb_baseline: global_costmap and local_costmap
+  EXPECT_EQ(per_node["global_costmap"], 1);  // static: logged once
+  EXPECT_GT(per_node["local_costmap"], 1);   // rolling with the robot
+  EXPECT_LE(per_node["local_costmap"], static_cast<int>(out.log.end_time / sim::kCostmapLogPeriod) + 1);
 }
 
 TEST_F(EpisodeTest, SameSeedSameLogBitForBit) {

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "framework/eval/csv_columns.hpp"
 #include "framework/eval/log_io.hpp"
+#include "framework/eval/player.hpp"
 #include "framework/eval/plots.hpp"
 #include "framework/eval/report.hpp"
 
@@ -255,10 +257,11 @@ TEST(EvalReport, SelfContainedEscapedAndLinksTheFigures) {
   EXPECT_NE(html.find("<img src=\"runs/corridor-a%26b-4/timeseries.svg\""), std::string::npos);
   EXPECT_EQ(html.find("src=\"/tmp"), std::string::npos);
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
-  EXPECT_EQ(count(html, "is not a relative path"), 2U);  // the first run's trajectory and folder
+  EXPECT_EQ(count(html, "is not a relative path"), 3U);  // the first run's trajectory, folder and player
   EXPECT_EQ(count(html, "<img "), 2U);                   // the second run has no time series
   EXPECT_NE(html.find("<img src=\"runs/5/trajectory.svg\""), std::string::npos);
   EXPECT_NE(html.find("<a href=\"runs/5\">runs/5</a>"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"runs/5/player.html\">▶ play the episode</a>"), std::string::npos);
   // The header says the outcome and why (issue #13), escaped.
   EXPECT_NE(html.find("<h3>&lt;b&gt;corridor&lt;/b&gt; / a&amp;b / seed 5: failure: robot &lt;stuck&gt;</h3>"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -285,4 +288,110 @@ TEST(EvalOutcome, TheHeaderSaysSuccessOrFailureAndWhy) {
   EXPECT_EQ(ev::outcome_text(false, 1, "goal reached at 12.30 s"), "failure: 1 contact; goal reached at 12.30 s");
   EXPECT_EQ(ev::outcome_text(false, 3, ""), "failure: 3 contacts");
   EXPECT_EQ(ev::outcome_text(false, 0, "timeout after 60.0 s"), "failure: timeout after 60.0 s");
+}
+
+// ---- the episode player (player.hpp) ----
+
+namespace {
+
+// A run folder as `hanav run --out` leaves it: the CSV files, run.json, metrics.json.
+fs::path write_run_folder(const std::string& name, const sim::EpisodeLog& log) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  EXPECT_TRUE(ev::write_log_files(log, dir));
+  EXPECT_TRUE(ev::write_text_file(dir / "run.json", ev::run_json(log, hanav::Costmap())));
+  EXPECT_TRUE(ev::write_text_file(dir / "metrics.json", "{\"success\": false, \"collisions\": 1}\n"));
+  return dir;
+}
+
+}  // namespace
+
+TEST(EvalLogIo, GlobalPlanCostmapsAndRunJson) {
+  sim::EpisodeLog log = sample_log();
+  log.global_paths = {{0.0, 0, 2}, {1.5, 2, 1}};
+  log.global_path_points = {{1.0, 3.0, 0.0}, {9.0, 3.0, 0.5}, {2.0, 3.5, 0.0}};
+  log.costmaps = {{1.0, "local_costmap", {4, 2, 0.05, 0.5, 1.5}, {0x89, 'P', 'N', 'G'}}};
+  EXPECT_EQ(ev::global_plan_csv(log),
+            "t,knot,x,y,theta\n0.000000,0,1.000000,3.000000,0.000000\n0.000000,1,9.000000,3.000000,0.500000\n"
+            "1.500000,0,2.000000,3.500000,0.000000\n");
+  EXPECT_EQ(ev::costmaps_csv(log), "t,name,origin_x,origin_y,resolution,size_x,size_y,png_base64\n"
+                                   "1.000000,local_costmap,0.500000,1.500000,0.050000,4,2,iVBORw==\n");
+  const std::string run = ev::run_json(log, hanav::Costmap(hanav::GridGeometry{20, 10, 0.1, -1.0, -2.0}));
+  EXPECT_NE(run.find("\"format\": \"hanav-run\""), std::string::npos);
+  EXPECT_NE(run.find("\"scenario\": \"corridor\""), std::string::npos);
+  EXPECT_NE(run.find("\"end\": \"timeout\""), std::string::npos);
+  EXPECT_NE(run.find("\"file\": \"map.png\""), std::string::npos);
+  EXPECT_NE(run.find("\"origin_x\": -1.0"), std::string::npos);
+  EXPECT_NE(ev::run_json(log, hanav::Costmap()).find("\"map\": null"), std::string::npos);
+}
+
+TEST(EvalPlayer, EmbedsTheRunsFilesAsDataThatCannotBreakOutOfTheScript) {
+  sim::EpisodeLog log = sample_log();
+  log.end_reason = "stuck </script><script>alert(1)</script> & <b>";
+  const fs::path dir = write_run_folder("player_embed", log);
+  std::string html;
+  ASSERT_TRUE(ev::player_html(dir, html));
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0U);
+  // Only the page's own two scripts close: the data block and the player.
+  EXPECT_EQ(count(html, "</script>"), 2U);
+  EXPECT_EQ(count(html, "<script"), 2U);
+  EXPECT_EQ(html.find("<b>"), std::string::npos);
+  EXPECT_NE(html.find("\\u003c/script>\\u003cscript>alert(1)"), std::string::npos);
+  // The files as written, and the outcome from metrics.json and run.json, escaped.
+  // The CSV columns as whole numbers of mm, ms, mrad (a third of the CSV's size).
+  EXPECT_NE(html.find("\"steps.csv\":{\"rows\":81,\"scale\":{\"t\":1000,"), std::string::npos);
+  EXPECT_NE(html.find("\"num\":{\"t\":[0,50,100,150,"), std::string::npos);
+  EXPECT_NE(html.find("\"x\":[1000,1025,1050,"), std::string::npos);
+  EXPECT_NE(html.find("\"mode\":[\"SingleBand\",\"SingleBand\","), std::string::npos);
+  EXPECT_NE(html.find("<title>corridor / cohan / seed 3</title>"), std::string::npos);
+  EXPECT_NE(html.find("failure: 1 contact"), std::string::npos);
+  // Self-contained: nothing fetched.
+  for (const char* remote : {"src=\"http", "href=\"http", "fetch(", "XMLHttpRequest", "import("})
+    EXPECT_EQ(html.find(remote), std::string::npos) << remote;
+  // Files of the folder that the page does not use stay out.
+  EXPECT_EQ(html.find("metrics.json\":"), std::string::npos);
+}
+
+TEST(EvalPlayer, MissingFilesAreNamedAndOtherFoldersRefused) {
+  const fs::path dir = write_run_folder("player_missing", sample_log());
+  fs::remove(dir / "humans.csv");
+  fs::remove(dir / "run.json");
+  std::string html;
+  ASSERT_TRUE(ev::player_html(dir, html));
+  EXPECT_NE(html.find("humans.csv is missing"), std::string::npos);
+  EXPECT_NE(html.find("run.json is missing"), std::string::npos);
+  EXPECT_NE(html.find("\"run\":{}"), std::string::npos);
+
+  std::ofstream(dir / "metrics.json") << "{\"success\": tr";
+  hanav::Status s = ev::player_html(dir, html);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("metrics.json: not a JSON object"), std::string::npos) << s.message();
+
+  const fs::path empty = fs::path(::testing::TempDir()) / "player_not_a_run";
+  fs::create_directories(empty);
+  s = ev::player_html(empty, html);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("not a run folder"), std::string::npos) << s.message();
+  s = ev::player_html(empty / "nothing", html);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("not a folder"), std::string::npos) << s.message();
+}
+
+TEST(EvalCsvColumns, QuotedFieldsTruncatedAndMalformedRows) {
+  // A quoted field with a comma, a doubled quote and a line break; a row with a non-number; a
+  // row cut short at the end (no final line break).
+  const ev::CsvColumns c = ev::csv_columns(
+      "t,id,reason\n0.5,1,\"a, \"\"b\"\"\nc\"\n0.6,x,plain\n0.7,3,ok\n0.8,4,cu", {"t", "id"});
+  EXPECT_EQ(c.rows, 3U);  // the last row has all its fields, only the text is cut
+  EXPECT_EQ(c.skipped, 1U);
+  EXPECT_TRUE(c.unterminated);
+  ASSERT_EQ(c.numbers.at("id").size(), 3U);
+  EXPECT_EQ(c.numbers.at("id")[1], 3.0);
+  EXPECT_EQ(c.texts.at("reason")[0], "a, \"b\"\nc");
+  const ev::CsvColumns cut = ev::csv_columns("t,id\n0.5,1\n0.6", {"t", "id", "x"});
+  EXPECT_EQ(cut.rows, 1U);
+  EXPECT_EQ(cut.skipped, 1U);
+  EXPECT_EQ(cut.missing_columns, std::vector<std::string>{"x"});
+  for (const char* bad : {"t\nnan\n", "t\ninf\n", "t\n1e999\n", "t\n\n", "t\n1.5x\n"})
+    EXPECT_EQ(ev::csv_columns(bad, {"t"}).skipped, 1U) << bad;
 }
