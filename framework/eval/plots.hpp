@@ -4,9 +4,12 @@
 // What it is for: `hanav eval` writes them next to each run's CSV files and the HTML report shows
 // them. Both are plain SVG text (no scripts, no external references; the map is an embedded PNG),
 // and a pure function of their inputs.
-//   timeseries_svg   two stacked panels over time: robot speed |v| (from the body velocity) and
-//                    the minimum human-robot centre distance; each drawn as segments coloured by
-//                    the planning mode of the step (mode_colour), contacts as dashed lines.
+//   timeseries_svg   three stacked panels over time: the signed forward speed vx and the angular
+//                    speed omega (body frame; actual coloured by the step's planning mode, command
+//                    dashed grey), and the centre distance to each of the 8 humans that came
+//                    nearest, with lines at contact (robot + human radius) and Hall's intimate,
+//                    personal and social distances, range 0 to at most 5 m; the legend lists the
+//                    modes present; contacts (dashed) and planner events (dotted) as vertical lines.
 //   beliefs_svg      the goal posteriors of goal-inferring predictors over time, per human.
 //   trajectory_svg   the map with the robot (filled circles of robot_radius, heading tick) and each
 //                    human (dashed circles of its radius) every ~0.5 s, coloured by time (viridis

@@ -36,8 +36,22 @@ TEST(RunCommand, HoldsTheOpenSpaceExpectationsAndWritesItsFiles) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("success            yes"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("expect collisions"), std::string::npos) << r.out;
-  for (const char* f : {"steps.csv", "humans.csv", "events.csv", "timing.csv", "metrics.json", "timeseries.svg", "trajectory.svg"})
+  for (const char* f : {"steps.csv", "humans.csv", "events.csv", "timing.csv", "plans.csv", "global_plan.csv", "costmaps.csv",
+                        "metrics.json", "run.json", "map.png", "player.html", "timeseries.svg", "trajectory.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  const nlohmann::json run = nlohmann::json::parse(read(out / "run.json"));
+  EXPECT_EQ(run["scenario"], "open_space");
+  EXPECT_EQ(run["end"], "goal_reached");
+  EXPECT_GT(run["map"]["size_x"].get<int>(), 0);
+  // `hanav view` writes the same page again; a folder that is not a run is refused (exit 2).
+  const auto view = run_hanav("view " + out.string() + " --out " + (out / "again.html").string());
+  EXPECT_EQ(view.exit_code, 0) << view.out;
+  EXPECT_EQ(read(out / "again.html"), read(out / "player.html"));
+  const fs::path not_a_run = scratch("not_a_run");
+  fs::create_directories(not_a_run);
+  const auto refused = run_hanav("view " + not_a_run.string() + " 2>&1");
+  EXPECT_EQ(refused.exit_code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("not a run folder"), std::string::npos) << refused.out;
   const nlohmann::json m = nlohmann::json::parse(read(out / "metrics.json"));
   EXPECT_EQ(m["collisions"], 0);
   EXPECT_GT(m["path_length"].get<double>(), 8.0);
@@ -48,7 +62,7 @@ TEST(RunCommand, SameSeedGivesTheSameLogByteForByte) {
   ASSERT_EQ(run_hanav("run " + kOpenSpace + " --seed 4 --out " + a.string()).exit_code, 0);
   ASSERT_EQ(run_hanav("run " + kOpenSpace + " --seed 4 --out " + b.string()).exit_code, 0);
   ASSERT_EQ(run_hanav("run " + kOpenSpace + " --seed 5 --out " + c.string()).exit_code, 0);
-  for (const char* f : {"steps.csv", "humans.csv", "events.csv"}) {
+  for (const char* f : {"steps.csv", "humans.csv", "events.csv", "plans.csv", "global_plan.csv", "costmaps.csv", "run.json"}) {
     EXPECT_EQ(read(a / f), read(b / f)) << f;
     EXPECT_FALSE(read(a / f).empty()) << f;
   }
@@ -104,8 +118,10 @@ TEST(EvalCommand, RepetitionsAndPipelinesMakeOneRecordEachWithTheMetricKeys) {
   for (const char* f : {"summary.md", "summary.csv", "summary.json", "report.html"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"));
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_blind/seed_2/trajectory.svg"));
+  EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_blind/seed_2/player.html"));
   const std::string html = read(out / "report.html");
   EXPECT_NE(html.find("runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"), std::string::npos);
+  EXPECT_NE(html.find("href=\"runs/open_space_crossing/teb_baseline/seed_1/player.html\""), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);  // opens with no network
   EXPECT_EQ(html.find("https://"), std::string::npos);
   const std::string summary = read(out / "summary.md");

@@ -174,16 +174,23 @@ TEST(EvalPlots, TimeseriesIsWellFormedAndColouredByMode) {
   EXPECT_EQ(markup_problem(svg), "");
   EXPECT_EQ(svg.find("<script"), std::string::npos);
   EXPECT_EQ(svg.find("href"), std::string::npos);
-  // Two panels, three mode stretches each: SingleBand, DualBand, Backoff; no VelObs curve.
+  // The speed panels, three mode stretches each: SingleBand, DualBand, Backoff; no VelObs curve.
   EXPECT_EQ(count(svg, "<polyline fill=\"none\" stroke=\"#1f77b4\""), 2U);
   EXPECT_EQ(count(svg, "<polyline fill=\"none\" stroke=\"#2ca02c\""), 2U);
   EXPECT_EQ(count(svg, "<polyline fill=\"none\" stroke=\"#d62728\""), 2U);
   EXPECT_EQ(count(svg, "<polyline fill=\"none\" stroke=\"#ff7f0e\""), 0U);
-  for (const char* legend : {"SingleBand", "DualBand", "VelObs", "Backoff", "#ff7f0e", "time (s)", "robot speed (m/s)",
-                             "min human distance (m)"}) {
+  for (const char* legend : {"SingleBand", "DualBand", "Backoff", "command", "time (s)", "forward speed v", "angular speed ω",
+                             "distance to each human", ">intimate<", ">personal<", ">social<", ">contact<", "H7 (min "}) {
     EXPECT_NE(svg.find(legend), std::string::npos) << legend;
   }
+  EXPECT_EQ(svg.find("VelObs"), std::string::npos);  // legends only for modes present
   EXPECT_NE(svg.find("contact at 2.00 s"), std::string::npos);
+  // Signed speed: a run that reverses gets a negative axis; the command is drawn beside it.
+  sim::EpisodeLog reversing = sample_log();
+  for (sim::StepSample& s : reversing.steps) s.robot_velocity.vx = s.command.vx = -0.3;
+  const std::string back = ev::timeseries_svg(reversing);
+  EXPECT_NE(back.find(">-0.3</text>"), std::string::npos) << back;
+  EXPECT_EQ(count(back, "stroke-dasharray=\"5,3\" points="), 2U);  // command vx and omega
   EXPECT_NE(ev::mode_colour(PlanningMode::kDualBand), std::string(ev::mode_colour(PlanningMode::kVelObs)));
 }
 

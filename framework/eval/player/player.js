@@ -2,7 +2,7 @@
 // JavaScript, no libraries, nothing fetched: the run's files are embedded in the page as JSON
 // columns (the hanav-data element, written by framework/eval/player.cpp) and decoded here. The page's state is kept in window.hanavPlayer and
 // mirrored as JSON in the hanav-state element (the browser test reads it). URL hash options:
-// #play[=SPEED] plays at once; #t=SECONDS starts there; #bench draws every frame once and records
+// #play[=SPEED] plays at once; #t=SECONDS starts there; #overlay=COSTMAP shows that costmap node; #bench draws every frame once and records
 // the draw times (tests/browser/bench_player.sh).
 'use strict';
 
@@ -359,11 +359,11 @@ function drawSeriesBackground() {
       sctx.stroke(); sctx.setLineDash([]);
     }
   });
-  // events as ticks along the time axis
+  // events as lines across the panels: contacts red, the end black, planner events brown
   if (events) {
     for (let i = 0; i < events.length; ++i) {
       const e = events.event[i];
-      if (e === 'mode') continue;
+      if (e === 'mode' || e === 'human_goal') continue;  // modes are the shading; crowds reach goals often
       sctx.strokeStyle = e === 'contact' ? '#c62828' : e === 'end' ? '#000' : '#8a5a00';
       sctx.beginPath(); sctx.moveTo(tx(events.t[i]), SP.top); sctx.lineTo(tx(events.t[i]), series.height - SP.bottom); sctx.stroke();
     }
@@ -496,6 +496,7 @@ document.getElementById('legend').innerHTML = legend.map(([n, c]) => `<span><spa
   `<span>plans: time ahead 0 s <span class="swatch" style="background:${timeColour(0)}"></span>→<span class="swatch" style="background:${timeColour(1)}"></span> ${fmt(planHorizon, 1)} s (robot ●, humans ■)</span>`;
 
 const options = new URLSearchParams(location.hash.slice(1).replace(/[;&]/g, '&'));
+if (options.has('overlay') && costmaps[options.get('overlay')]) ui.overlay.value = options.get('overlay');
 const firstDraw = performance.now();
 if (options.has('t')) seekTime(Number(options.get('t'))); else seek(0);
 state.load_ms = performance.now();
