@@ -1,4 +1,4 @@
-// `hanav run SCENARIO [--pipeline P] [--seed N] [--out DIR] [--set k=v]... [--json]`: one simulated
+// `hanav run SCENARIO [--pipeline P] [--seed N] [--out DIR [--snapshots T,...]] [--set k=v]... [--json]`: one simulated
 // episode. Prints the metrics and the expectation results; with --out writes the run's files.
 // Exit 0 when the scenario's `expect:` holds, 1 when it does not, 2 on bad input.
 #include <fmt/format.h>
@@ -9,6 +9,8 @@
 #include "framework/app/scenario_runs.hpp"
 #include "framework/app/scratch_dir.hpp"
 #include "framework/core/log.hpp"
+#include "framework/eval/log_io.hpp"
+#include "framework/eval/plots.hpp"
 #include "framework/eval/summary.hpp"
 
 namespace hanav::framework::app {
@@ -21,13 +23,24 @@ int run_run(const GlobalOptions& options, const RunCommandOptions& run) {
   std::optional<PipelineSpec> pipeline;
   if (!load_run_inputs(run.scenario, run.pipeline, run.sets, registry, scratch.path(), loaded, pipeline)) return 2;
   const std::uint64_t seed = run.seed ? static_cast<std::uint64_t>(*run.seed) : loaded->scenario.run.seed;
+  if (!run.snapshots.empty() && run.out.empty()) {
+    log::error("--snapshots needs --out DIR (snapshots.svg is written there)");
+    return 2;
+  }
   RunOutcome outcome;
   if (Status s = run_once(*loaded, *pipeline, registry, seed, outcome); !s) {
     log::error("{}: {}", run.scenario, s.message());
     return 2;
   }
   if (!run.out.empty()) {
-    if (Status s = write_run_files(outcome, loaded->world.map, run.out); !s) {
+    Status s = write_run_files(outcome, loaded->world.map, run.out);
+    if (s && !run.snapshots.empty()) {
+      eval::TrajectoryOptions figure;
+      figure.snapshots = run.snapshots;
+      s = eval::write_text_file(std::filesystem::path(run.out) / "snapshots.svg",
+                                eval::trajectory_svg(outcome.log, loaded->world.map, figure));
+    }
+    if (!s) {
       log::error("{}", s.message());
       return 2;
     }

@@ -49,6 +49,7 @@ struct RunCommandOptions {
   std::string pipeline;               // empty: the scenario's run.pipeline
   std::optional<long> seed;           // empty: the scenario's run.seed
   std::string out;                    // empty: no files
+  std::vector<double> snapshots;      // s: also write snapshots.svg (the poses and plans at these times)
   std::vector<std::string> sets;      // pipeline.<key>=v for the pipeline, others for the scenario
   bool json = false;
 };

@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--pipeline", run.pipeline, "pipeline file (default: the scenario's run.pipeline)");
   auto* seed_opt = run_cmd->add_option("--seed", run_seed, "seed, a whole number in [0, 2^63 - 1] (default: the scenario's run.seed)");
   run_cmd->add_option("--out", run.out, "write the log, metrics and plots into this folder");
+  run_cmd->add_option("--snapshots", run.snapshots,
+                      "T1,T2,...: with --out, also write snapshots.svg: the robot, the humans and the plans at these times (s)")
+      ->delimiter(',')
+      ->check(number_in(0.0, 1e7));
   run_cmd->add_option("--set", run.sets, "override a scenario key (k=v) or a pipeline key (pipeline.k=v); repeatable");
   run_cmd->add_flag("--json", run.json, "metrics as one JSON document on standard output");
 

@@ -11,15 +11,19 @@
 //                    personal and social distances, range 0 to at most 5 m; the legend lists the
 //                    modes present; contacts (dashed) and planner events (dotted) as vertical lines.
 //   beliefs_svg      the goal posteriors of goal-inferring predictors over time, per human.
-//   trajectory_svg   the map with the robot (filled circles of robot_radius, heading tick) and each
-//                    human (dashed circles of its radius) every ~0.5 s, coloured by time (viridis
-//                    ramp with a legend), the robot's start (square) and goal (cross), and the
-//                    plans of three cycles with human bands (as the CoHAN paper's Fig. 3: the
-//                    robot's band as dots, human bands as squares, each knot coloured by the time
-//                    it is planned for; <g class="plan">).
+//   trajectory_svg   the map with axes in metres and a scale bar; the robot (filled circles of
+//                    robot_radius with a heading tick, blues from light to dark over time) and each
+//                    human (dashed circles of its radius with a heading tick, oranges) every ~0.5 s,
+//                    time labels every few seconds (beside the humans when at most four), the end
+//                    poses outlined in black, the robot's start (square) and goal (cross), the path
+//                    coloured by planning mode, and the plans of three cycles with human bands (as
+//                    the CoHAN paper's Fig. 3: the robot's band as dots, human bands as squares,
+//                    each knot coloured by the time it is planned for, viridis; <g class="plan">).
+//                    With TrajectoryOptions::snapshots: the poses and plans at chosen times only.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "framework/sim/episode_log.hpp"
 #include "hanav/costmap.hpp"
@@ -39,7 +43,14 @@ std::string timeseries_svg(const sim::EpisodeLog& log);
 // posteriors.
 std::string beliefs_svg(const sim::EpisodeLog& log);
 
+struct TrajectoryOptions {
+  // Empty: the robot and the humans every 0.5 s and the plans of three cycles with human bands.
+  // Else the robot and the humans only at these times (s), each labelled, with the plans of the
+  // cycle at or before each (as the CoHAN paper's snapshot figures); `hanav run --snapshots`.
+  std::vector<double> snapshots;
+};
+
 // `map` may be empty (no cells): the extent then comes from the trajectories.
-std::string trajectory_svg(const sim::EpisodeLog& log, const Costmap& map);
+std::string trajectory_svg(const sim::EpisodeLog& log, const Costmap& map, const TrajectoryOptions& options = {});
 
 }  // namespace hanav::framework::eval

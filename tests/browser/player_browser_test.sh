@@ -39,6 +39,25 @@ chrome --virtual-time-budget=5000 --screenshot="$work/t14.png" "file://$work/run
 # The robot's outline (#3949ab) and the human's (#e65100) inside the map view.
 $check png "$work/t14.png" $W $H "$rect" 57,73,171:60 230,81,0:30
 
+step "figures export as PNG and PDF at their own size (tools/export_figure)"
+"$hanav" run "$src/configs/scenarios/narrow_corridor_insisting.yaml" --pipeline "$src/configs/pipelines/cohan.yaml" \
+  --out "$work/run" --snapshots 8,14,20 > /dev/null 2>> "$work/run.log"
+grep -q '>14.0 s</text>' "$work/run/snapshots.svg"
+"$src/tools/export_figure" "$work/run/timeseries.svg" png "$work/ts.png" 2 > /dev/null
+read -r tw th < <(sed -n 's/.*<svg[^>]* width="\([0-9]*\)" height="\([0-9]*\)".*/\1 \2/p' "$work/run/timeseries.svg" | head -1)
+# The forward-speed curve in its DualBand green (#2ca02c) is in the picture.
+$check png "$work/ts.png" $((2 * tw)) $((2 * th)) "0,0,$((2 * tw)),$((2 * th))" 44,160,44:200
+"$src/tools/export_figure" "$work/run/snapshots.svg" pdf "$work/snap.pdf" > /dev/null
+head -c 5 "$work/snap.pdf" | grep -q '%PDF-'
+read -r sw sh < <(sed -n 's/.*<svg[^>]* width="\([0-9]*\)" height="\([0-9]*\)".*/\1 \2/p' "$work/run/snapshots.svg" | head -1)
+python3 - "$work/snap.pdf" "$sw" "$sh" <<'PY'
+import re, sys
+box = [float(v) for v in re.search(rb"MediaBox\s*\[([^\]]*)\]", open(sys.argv[1], "rb").read()).group(1).split()]
+want = (float(sys.argv[2]) * 0.75, float(sys.argv[3]) * 0.75)
+if abs(box[2] - want[0]) > 1.5 or abs(box[3] - want[1]) > 1.5:
+    sys.exit(f"PDF page {box[2:]} pt, expected {want} (the figure's size)")
+PY
+
 step "hanav view writes the page elsewhere; a folder that is not a run is refused"
 "$hanav" view "$work/run" --out "$work/elsewhere.html" > /dev/null
 cmp -s "$work/elsewhere.html" "$work/run/player.html"

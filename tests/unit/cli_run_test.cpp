@@ -52,6 +52,13 @@ TEST(RunCommand, HoldsTheOpenSpaceExpectationsAndWritesItsFiles) {
   const auto refused = run_hanav("view " + not_a_run.string() + " 2>&1");
   EXPECT_EQ(refused.exit_code, 2) << refused.out;
   EXPECT_NE(refused.out.find("not a run folder"), std::string::npos) << refused.out;
+  // --snapshots writes snapshots.svg beside the others, and needs --out.
+  const auto snap = run_hanav("run " + kOpenSpace + " --out " + out.string() + " --snapshots 1,2.5");
+  EXPECT_EQ(snap.exit_code, 0) << snap.out;
+  EXPECT_NE(read(out / "snapshots.svg").find(">2.5 s</text>"), std::string::npos);
+  const auto no_out = run_hanav("run " + kOpenSpace + " --snapshots 1 2>&1");
+  EXPECT_EQ(no_out.exit_code, 2) << no_out.out;
+  EXPECT_NE(no_out.out.find("--snapshots needs --out"), std::string::npos) << no_out.out;
   const nlohmann::json m = nlohmann::json::parse(read(out / "metrics.json"));
   EXPECT_EQ(m["collisions"], 0);
   EXPECT_GT(m["path_length"].get<double>(), 8.0);

@@ -216,8 +216,26 @@ TEST(EvalPlots, TrajectoryOnTheMapWithCirclesEveryHalfSecond) {
   // 10 steps of 0.05 s over 81 steps: 9 each.
   EXPECT_EQ(count(svg, "r=\"24.0\""), 9U);
   EXPECT_EQ(count(svg, "r=\"20.0\""), 9U);
-  EXPECT_NE(svg.find("fill=\"" + ev::time_colour(0.0) + "\""), std::string::npos);
-  EXPECT_NE(svg.find("fill=\"" + ev::time_colour(1.0) + "\""), std::string::npos);
+  // Robot in blues, humans in oranges, light to dark over time; the end poses outlined in black.
+  EXPECT_NE(svg.find("fill=\"#9ecae1\" fill-opacity=\"0.35\""), std::string::npos);  // robot at 0 s
+  EXPECT_NE(svg.find("fill=\"#08306b\" fill-opacity=\"0.9\" stroke=\"#000\""), std::string::npos);  // robot at the end
+  EXPECT_NE(svg.find("fill=\"#fdae6b\" fill-opacity=\"0.15\""), std::string::npos);  // human at 0 s
+  EXPECT_NE(svg.find("fill=\"#7f2704\" fill-opacity=\"0.9\" stroke=\"#000\""), std::string::npos);  // human at the end
+  // Time labels every second (4 s run), the end's, axes in metres and a 2 m scale bar.
+  EXPECT_EQ(count(svg, "class=\"time-label\""), 4U + 1U + 4U);  // robot 0-3 s and its end; the one human 0-3 s
+  EXPECT_NE(svg.find(">end 4.0 s</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">x (m)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">y (m)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">2 m</text></g>"), std::string::npos);
+  // Snapshots: only the chosen times, each labelled.
+  ev::TrajectoryOptions at;
+  at.snapshots = {1.0, 2.5};
+  const std::string snap = ev::trajectory_svg(sample_log(), map, at);
+  EXPECT_EQ(markup_problem(snap), "");
+  EXPECT_EQ(count(snap, "r=\"24.0\""), 2U);
+  EXPECT_EQ(count(snap, "r=\"20.0\""), 2U);
+  EXPECT_NE(snap.find(">1.0 s</text>"), std::string::npos);
+  EXPECT_NE(snap.find(">2.5 s</text>"), std::string::npos);
   EXPECT_EQ(ev::time_colour(0.0), "#440154");
   EXPECT_EQ(ev::time_colour(1.0), "#fde725");
   EXPECT_NE(svg.find(">H7<"), std::string::npos);
