@@ -85,7 +85,7 @@ const std::vector<TableSpec> kTables = {
 bool compact_table(const TableSpec& spec, const std::string& text, std::string& out, nlohmann::json& notes) {
   std::vector<std::string> numeric;
   for (const auto& [name, scale] : spec.numbers) numeric.push_back(name);
-  const CsvColumns cols = csv_columns(text, numeric);
+  const CsvColumns cols = csv_columns(text, numeric, &spec.texts);
   if (cols.numbers.empty() && cols.texts.empty()) {
     notes.push_back(fmt::format("{} is empty", spec.file));
     return false;
