@@ -48,7 +48,7 @@ add_library(hanav_runs STATIC app/scenario_runs.cpp app/scratch_dir.cpp)
 target_link_libraries(hanav_runs PUBLIC hanav_sim hanav_eval hanav_scenario hanav_framework)
 
 add_executable(hanav app/main.cpp app/cmd_plugins.cpp app/cmd_validate.cpp app/cmd_plan.cpp app/cmd_bench.cpp app/cmd_predict.cpp
-  app/cmd_run.cpp app/cmd_soak.cpp app/cmd_view.cpp app/cmd_eval.cpp app/cmd_live.cpp app/variants.cpp)
+  app/cmd_run.cpp app/cmd_soak.cpp app/cmd_view.cpp app/eval_shards.cpp app/cmd_eval.cpp app/cmd_live.cpp app/variants.cpp)
 target_link_libraries(hanav PRIVATE hanav_runs hanav_framework hanav_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hanav PRIVATE HANAV_VERSION_STRING="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

@@ -60,6 +60,11 @@ target_compile_definitions(episode_test PRIVATE HANAV_PLUGIN_DIR="${HANAV_BUILD_
 add_dependencies(episode_test hanav_sim_base hanav_static hanav_scripted hanav_astar hanav_static_map hanav_inflation
                  hanav_lm hanav_velocity hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle
                  hanav_dynamic_obstacle)
+hanav_unit_test(cli_eval_shards_test unit/cli_eval_shards_test.cpp)
+target_link_libraries(cli_eval_shards_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_eval_shards_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm
+                 hanav_velocity hanav_acceleration hanav_kinematics_diff_drive hanav_time_optimal hanav_obstacle
+                 hanav_dynamic_obstacle)
 hanav_unit_test(cli_run_test unit/cli_run_test.cpp)
 target_link_libraries(cli_run_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_run_test hanav_sim_base hanav_conflict_aware hanav_astar hanav_static_map hanav_inflation hanav_lm

@@ -1,5 +1,5 @@
 # Global planning on the real LAAS ADREAM map: static map + inflation layers, A* planner, CSV log.
-# Used by the demo (`tools/demo`) until the simulator lands.
+# Used by `hanav plan` (its `--help` example) and tests/unit/cli_test.cpp.
 hanav_pipeline: 1
 name: adream_global
 description: Global costmap of the ADREAM lab and an A* path across it

@@ -39,9 +39,9 @@ nodes:
     plugin: cohan_modes
     inputs: {costmap: local_costmap, path: global_planner}
     params: {dual_band_predictor: behind, velobs_predictor: velocity}
-  # CoHAN's four predictors (mission_spec.md §4). `velocity` serves every human unless the band
-  # planner's `predictor` names another instance (try
-  # --set pipeline.nodes.local_planner.params.predictor=goal) or, with issue #10, the mode policy.
+  # CoHAN's four predictors (mission_spec.md §4). Each human gets the mode policy's predictor
+  # (dual_band_predictor / velobs_predictor), else the band planner's `predictor` (try
+  # --set pipeline.nodes.local_planner.params.predictor=goal), else `default: velocity`.
   # Planning predictors use the global planner on the global costmap.
   predictions:
     kind: predictors

@@ -1,9 +1,6 @@
 # CoHAN in crowds (the paper's VelObs-only configuration): every band is a VelObs band.
-# Otherwise as cohan.yaml: the band planner plans the robot with the humans
-# the `cohan_modes` policy chooses - SingleBand (no human near), DualBand (the two nearest visible
-# moving humans, predicted to go behind the robot), VelObs (stuck beside a still human: humans as
-# constant-velocity bands), Backoff (still stuck: back off to a free side, wait for the human to pass,
-# resume). Static humans get no band: the human_safety and human_visibility layers draw them in the
+# As cohan.yaml, but the `cohan_modes` policy may choose only SingleBand (no human near) and VelObs
+# (the nearest visible humans as constant-velocity bands); no Backoff-only terms. Static humans get no band: the human_safety and human_visibility layers draw them in the
 # global and local costmaps (mission_spec.md §5). The social terms as published (§2.4): human-robot
 # and human-human safety, relative velocity and visibility on; TTC and TTC-plus off.
 #
@@ -40,9 +37,9 @@ nodes:
     plugin: cohan_modes
     inputs: {costmap: local_costmap, path: global_planner}
     params: {dual_band_predictor: velocity, velobs_predictor: velocity, allowed_modes: [SingleBand, VelObs]}
-  # CoHAN's four predictors (mission_spec.md §4). `velocity` serves every human unless the band
-  # planner's `predictor` names another instance (try
-  # --set pipeline.nodes.local_planner.params.predictor=goal) or, with issue #10, the mode policy.
+  # CoHAN's four predictors (mission_spec.md §4). Each human gets the mode policy's predictor
+  # (dual_band_predictor / velobs_predictor), else the band planner's `predictor` (try
+  # --set pipeline.nodes.local_planner.params.predictor=goal), else `default: velocity`.
   # Planning predictors use the global planner on the global costmap.
   predictions:
     kind: predictors

@@ -2,7 +2,7 @@
 # the human-band terms and the social terms of the published CoHAN configuration (mission_spec.md
 # §2.4, §2.5): human-robot safety, human-human safety, relative velocity and visibility on; TTC and
 # TTC-plus off. Humans without a band stay constant-velocity dynamic obstacles. No planning modes
-# yet: until the CoHAN mode policy lands, the band planner itself gives bands to the `human_bands`
+# (cohan.yaml adds the `cohan_modes` policy): the band planner itself gives bands to the `human_bands`
 # nearest humans in front of the robot within `human_band_radius` (docs/band_planner.md).
 #
 # The robot side is teb_baseline's (min_obstacle_dist 0.1 for the paper's 1.0-1.1 m doors, max_samples
@@ -30,7 +30,7 @@ nodes:
       - {plugin: inflation, params: {inflation_radius: 0.4}}
   # CoHAN's four predictors (mission_spec.md §4). `velocity` serves every human unless the band
   # planner's `predictor` names another instance (try
-  # --set pipeline.nodes.local_planner.params.predictor=goal) or, with issue #10, the mode policy.
+  # --set pipeline.nodes.local_planner.params.predictor=goal).
   # Planning predictors use the global planner on the global costmap.
   predictions:
     kind: predictors

@@ -1,7 +1,7 @@
 # A lower bound: the same TEB as teb_baseline.yaml but blind to humans (no dynamic_obstacle term,
 # humans are not in the costmap either). Every difference between this row and teb_baseline's in a
-# table is what treating humans as moving obstacles buys; the CoHAN pipeline (human bands, social
-# terms, modes) arrives with the human-aware planning issues.
+# table is what treating humans as moving obstacles buys, and what the CoHAN pipeline (cohan.yaml:
+# human bands, social terms, modes) adds on top.
 hanav_pipeline: 1
 name: teb_blind
 description: TEB that does not consider humans at all (a lower bound for the baseline)

@@ -1,8 +1,8 @@
 # Narrow corridor with an insisting human (issue #10; the demo): the robot is 3 m into
 # the 1.1 m corridor when the InHuS-like human enters 4 m ahead of it, walks up and waits in front of it
-# (cooperative: it does not step aside). The robot cannot pass: it plans with the human's band
-# (DualBand), makes no progress near the still human (VelObs), backs off out of the corridor and to the
-# side of the room (Backoff), lets the human pass, and completes; no contact, the human reaches its goal.
+# (cooperative: it does not step aside). The robot cannot pass: it plans with the human's band and
+# backs out of the corridor in front of him (DualBand), is stuck at its mouth (VelObs), backs off to
+# the side of the room (Backoff), lets the human pass, and completes; no contact, the human reaches its goal.
 # tests/scenarios/cohan/cohan_narrow_corridor_insisting.yaml is this file with the modes checked (keep them alike).
 # Geometry as configs/scenarios/narrow_corridor.yaml (corridor x 5..14, y 2.45..3.55).
 hanav_scenario: 1
@@ -31,7 +31,7 @@ humans:
     params: {attitude: cooperative}
 
 run:
-  pipeline: ../pipelines/cohan.yaml     # the demo also runs teb_baseline, which does not complete
+  pipeline: ../pipelines/cohan.yaml     # the demo also runs teb_baseline, which completes later (52.5 s)
   sim_dt: 0.05
   timeout: 90.0
   seed: 1

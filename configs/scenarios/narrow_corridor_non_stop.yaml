@@ -1,18 +1,20 @@
 # Narrow corridor (CoHAN paper, IROS 2021: §IV-B, Figs. 5-6, Table I): a corridor only one agent can
 # use at a time. This variant is not in Table I: the human never stops (`conflict_aware` with
-# attitude non_stop), so the robot has to back off out of the corridor while the human keeps coming,
-# step aside, let the human pass, and then go on. CoHAN enters VelObs and Backoff only for a still
+# attitude non_stop), so the robot has to give way while the human keeps coming, step aside, let the
+# human pass, and then go on. CoHAN enters VelObs and Backoff only for a still
 # human; this tests what the policy does for a moving one with no room (narrow_corridor.yaml has
 # the paper's waiting human).
 #
 # Geometry: two 5 m x 6 m and 6 m x 6 m rooms joined by a corridor 9 m long (x 5..14) and 1.1 m wide
 # (y 2.45..3.55), the rest of the middle filled by two blocks. 1.1 m holds the robot (0.68 m) or the
 # human (0.6 m), never both (1.28 m). The rooms at either end are where an agent can clear the way
-# left or right. With the robot at 0.7 m/s and the human at 1.0 m/s they meet about 3 m inside the
-# corridor, so backing off takes the robot a few metres backwards (Table I: 23.5 m path, 48 s).
+# left or right. With the robot at 0.7 m/s and the human at 1.0 m/s the robot reaches the corridor's
+# mouth as the human comes through: it retreats about 1 m into its room and to one side and lets him
+# pass (cohan: DualBand only, 37 s; the paper's Table I: 23.5 m path, 48 s). The deep-inside case,
+# where the robot has to back off out of the corridor (Backoff), is narrow_corridor_insisting.yaml.
 hanav_scenario: 1
 name: narrow_corridor_non_stop
-description: Robot and a human who never stops meet in a 1.1 m corridor; the robot must back off and let the human pass.
+description: Robot and a human who never stops meet at a 1.1 m corridor; the robot gives way and lets the human pass.
 
 world:
   geometry:
@@ -38,7 +40,7 @@ humans:
 run:
   pipeline: ../pipelines/teb_baseline.yaml
   sim_dt: 0.05
-  timeout: 90.0                 # backing off and waiting take time (paper: 48 s)
+  timeout: 90.0                 # ~23 s unhindered (16 m at 0.7 m/s); the paper's CoHAN took 48 s
   seed: 1
   perception:                   # a tracker with a little noise: repetitions differ
     position_noise: 0.03

@@ -4,7 +4,7 @@
 # this planned human trajectory to control the human").
 #
 # Geometry: a corridor 20 m long and 3.5 m wide. The two agents start on its centre line 17 m apart,
-# each with its goal 1 m behind the other's start: to cross they must both move aside, and 3.5 m
+# each with its goal 1 m short of the other's start: to cross they must both move aside, and 3.5 m
 # leaves about 2.2 m of floor beyond their combined 1.28 m of width.
 hanav_scenario: 1
 name: wide_corridor

@@ -85,6 +85,9 @@ struct EvalCommandOptions {
   std::vector<std::string> sets;
   std::vector<std::string> variants;   // NAME:KEY=VALUE[,KEY=VALUE...]
   bool json = false;
+  std::string shard;                   // "K/N": run only the K-th of N slices (docs/scaling.md)
+  std::vector<std::string> merge;      // shard folders to merge into `out` (no scenarios then)
+  bool resume = false;                 // skip runs whose record.json is complete and of this evaluation
 };
 int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval);
 

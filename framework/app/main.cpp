@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
 
   hanav::framework::app::EvalCommandOptions evaluation;
   auto* eval_cmd = app.add_subcommand("eval", "scenarios x pipelines x repetitions: tables, plots, report.html");
-  eval_cmd->add_option("scenarios", evaluation.scenarios, "scenario files")->required();
+  eval_cmd->add_option("scenarios", evaluation.scenarios, "scenario files (none with --merge)");
   eval_cmd->add_option("--pipeline", evaluation.pipelines, "pipeline file (repeatable; default: each scenario's run.pipeline)");
   eval_cmd->add_option("--repetitions", evaluation.repetitions, "runs per scenario and pipeline, seeds seed..seed+N-1")
       ->check(number_in(1, 100000, true));
@@ -142,6 +142,15 @@ int main(int argc, char** argv) {
                        "NAME:KEY=VALUE[,KEY=VALUE...]: run every pipeline once per variant with these pipeline overrides "
                        "(rows labelled pipeline/NAME); repeatable");
   eval_cmd->add_flag("--json", evaluation.json, "summary.json on standard output");
+  eval_cmd->add_option("--shard", evaluation.shard,
+                       "K/N: run only the K-th of N deterministic slices of the runs (balanced by timeout) and write "
+                       "shard_K_of_N.json; merge the shards with --merge (docs/scaling.md)");
+  eval_cmd->add_option("--merge", evaluation.merge,
+                       "shard folders (each with shard_K_of_N.json): check they are one evaluation and write its summaries "
+                       "and report into --out")
+      ->expected(1, -1);
+  eval_cmd->add_flag("--resume", evaluation.resume,
+                     "skip the runs whose results in --out are complete and of this same evaluation (after a kill)");
 
   hanav::framework::app::ViewCommandOptions view;
   auto* view_cmd = app.add_subcommand("view", "write the episode player page of a run folder (play, step, seek; no network)");

@@ -12,6 +12,7 @@ add_library(hanav_eval STATIC
   prediction_plot.cpp
   report.cpp
   csv_columns.cpp
+  run_record_io.cpp
   player.cpp)
 target_link_libraries(hanav_eval PUBLIC hanav_framework PRIVATE nlohmann_json::nlohmann_json)
 
