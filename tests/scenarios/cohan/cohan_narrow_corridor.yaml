@@ -4,7 +4,7 @@
 # here the robot meets the human early and retreats in DualBand (the human band pushes it back).
 hanav_scenario: 1
 name: cohan_narrow_corridor
-description: Robot and human meet in a 1.1 m corridor; the robot must back off and let the human pass.
+description: Robot and human meet at a 1.1 m corridor; the robot gives way and lets the human pass.
 
 world:
   geometry:
