@@ -25,6 +25,7 @@
 #include "framework/app/scratch_dir.hpp"
 #include "framework/app/variants.hpp"
 #include "framework/core/log.hpp"
+#include "framework/eval/log_io.hpp"
 #include "framework/eval/report.hpp"
 #include "framework/eval/run_record_io.hpp"
 #include "framework/eval/summary.hpp"
@@ -111,12 +112,6 @@ class Progress {
   std::mutex mutex_;
 };
 
-Status write_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  return out ? Status::ok() : Status::invalid(fmt::format("{}: cannot write the file", file.string()));
-}
 
 constexpr const char* kEvalMarker = ".hanav_eval";
 
@@ -156,23 +151,23 @@ Status write_evaluation(const std::filesystem::path& out_dir, const std::vector<
                         const std::vector<std::string>& folders, const std::string& humans_markdown, bool json_out) {
   std::vector<eval::RunRecord> records;
   std::vector<eval::ReportRun> report_runs;
+  std::error_code ec;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     records.push_back(runs[i]->record);
     const std::string& folder = folders[i];
     report_runs.push_back({runs[i]->record, runs[i]->end_reason, runs[i]->expectations, folder + "/timeseries.svg",
                            folder + "/trajectory.svg", folder,
-                           std::filesystem::exists(out_dir / folder / "beliefs.svg") ? folder + "/beliefs.svg" : std::string()});
+                           std::filesystem::exists(out_dir / folder / "beliefs.svg", ec) ? folder + "/beliefs.svg" : std::string()});
   }
   const std::vector<eval::GroupSummary> groups = eval::aggregate(records);
   const std::string json = eval::summary_json(groups);
-  std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
            {"summary.md", eval::summary_markdown(groups) + humans_markdown},
            {"summary.csv", eval::summary_csv(groups)},
            {"summary.json", json},
            {"report.html", eval::report_html(groups, report_runs, "hanav eval")}}) {
-    if (Status s = write_file(out_dir / name, text); !s) return s;
+    if (Status s = eval::write_text_file(out_dir / name, text); !s) return s;
   }
   if (json_out) {
     fmt::print("{}\n", json);
@@ -252,6 +247,9 @@ int merge_eval(const EvalCommandOptions& options) {
       for (const ManifestRun& r : sh->manifest.runs) {
         if (r.job >= total) {
           problems.push_back(fmt::format("{}: run {} is beyond the evaluation's {} runs", sh->file.string(), r.job, total));
+        } else if (const fs::path rel(r.folder); !r.folder.starts_with("runs/") || rel.is_absolute() ||
+                   std::any_of(rel.begin(), rel.end(), [](const fs::path& part) { return part == ".." || part == "."; })) {
+          problems.push_back(fmt::format("{}: run {} has the folder '{}', not one under runs/", sh->file.string(), r.job, r.folder));
         } else if (owner[r.job] != nullptr) {
           problems.push_back(fmt::format("run {} ({}) is in two shards: {} and {}", r.job, r.folder, owner[r.job]->file.string(),
                                          sh->file.string()));
@@ -263,6 +261,11 @@ int merge_eval(const EvalCommandOptions& options) {
     }
     for (std::size_t j = 0; j < total && problems.empty(); ++j)
       if (owner[j] == nullptr) problems.push_back(fmt::format("run {} of {} is in no shard", j, total));
+    std::map<std::string, std::size_t> folder_job;
+    for (std::size_t j = 0; j < total && problems.empty(); ++j) {
+      if (auto [it, added] = folder_job.emplace(folders[j], j); !added)
+        problems.push_back(fmt::format("runs {} and {} have one folder, {}", it->second, j, folders[j]));
+    }
   }
   // Every run folder complete, then linked into the output.
   std::vector<eval::StoredRun> stored(problems.empty() ? total : 0);
@@ -272,6 +275,9 @@ int merge_eval(const EvalCommandOptions& options) {
       problems.push_back(s.message());
     } else if (stored[j].eval_id != first.manifest.eval_id) {
       problems.push_back(fmt::format("{}: a run of another evaluation ({} is not {})", folder.string(), stored[j].eval_id, first.manifest.eval_id));
+    } else if (run_folder(stored[j].record.scenario, stored[j].record.pipeline, stored[j].record.seed) != folders[j]) {
+      problems.push_back(fmt::format("{}: its record is of {} / {} / seed {}, not of this folder", folder.string(),
+                                     stored[j].record.scenario, stored[j].record.pipeline, stored[j].record.seed));
     }
   }
   if (!problems.empty()) {
@@ -294,7 +300,7 @@ int merge_eval(const EvalCommandOptions& options) {
     log::error("{}", s.message());
     return 2;
   }
-  (void)write_file(out_dir / kEvalMarker, "written by hanav eval: an earlier evaluation here is replaced by the next\n");
+  (void)eval::write_text_file(out_dir / kEvalMarker, "written by hanav eval: an earlier evaluation here is replaced by the next\n");
   fmt::print(stderr, "{} runs of {} shards merged; summary.md, summary.csv, summary.json and report.html in {}\n", total,
              first.manifest.shards, out_dir.string());
   return 0;
@@ -384,6 +390,30 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
         costs.push_back(scenarios[s].scenario.run.timeout);
         folders.push_back(run_folder(scenarios[s].scenario.name, pipelines[s][p].label, jobs.back().seed));
       }
+  // Every run needs a folder of its own: two pipelines with one name (or a scenario given twice)
+  // would write into each other's files, and merge and resume would count one run twice.
+  {
+    std::map<std::string, std::size_t> first_job;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const std::string& label = pipelines[jobs[i].scenario][jobs[i].pipeline].label;
+      const std::string& spec_name = pipelines[jobs[i].scenario][jobs[i].pipeline].spec.name;
+      if (spec_name.empty() || spec_name == "." || spec_name == ".." || spec_name.find_first_of("/\\") != std::string::npos) {
+        log::error("eval: pipeline name '{}' cannot name a run folder (no '/', '\\', '.' or '..')", spec_name);
+        return 2;
+      }
+      const auto [it, added] = first_job.emplace(folders[i], i);
+      if (!added) {
+        const Job& a = jobs[it->second];
+        const Job& b = jobs[i];
+        log::error("eval: two runs would share the folder {}: {} with {} and {} with {} (give each pipeline its own `name:`, "
+                   "each scenario file once)",
+                   folders[i], eval_options.scenarios[a.scenario], pipelines[a.scenario][a.pipeline].spec.file.string(),
+                   eval_options.scenarios[b.scenario], pipelines[b.scenario][b.pipeline].spec.file.string());
+        return 2;
+      }
+      (void)label;
+    }
+  }
   manifest.hanav_version = HANAV_VERSION_STRING;
   manifest.arguments.push_back(fmt::format("--repetitions {}", eval_options.repetitions));
   for (const std::string& a : eval_options.sets) manifest.arguments.push_back("--set " + a);
@@ -412,7 +442,8 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   // its files, the run folders it did not write go, so the folder is this evaluation's only (stale
   // run folders of other scenarios stayed before). Another non-empty folder is only warned about.
   // Shards (which may share a folder) and --resume leave other folders alone.
-  const bool earlier = !sharded && !eval_options.resume && fs::exists(out_dir / kEvalMarker);
+  std::error_code out_ec;
+  const bool earlier = !sharded && !eval_options.resume && fs::exists(out_dir / kEvalMarker, out_ec);
   if (earlier) {
     log::warn("eval: {} holds an earlier evaluation; it is replaced (its other run folders go once this one is written)",
               out_dir.string());
@@ -426,7 +457,9 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   for (const std::size_t i : mine) {
     if (eval_options.resume) {
       eval::StoredRun earlier_run;
-      if (eval::read_stored_run(out_dir / folders[i], earlier_run) && earlier_run.eval_id == manifest.eval_id) {
+      if (eval::read_stored_run(out_dir / folders[i], earlier_run) && earlier_run.eval_id == manifest.eval_id &&
+          earlier_run.record.seed == jobs[i].seed &&
+          run_folder(earlier_run.record.scenario, earlier_run.record.pipeline, earlier_run.record.seed) == folders[i]) {
         results[i].resumed = true;
         results[i].run = std::move(earlier_run);
         continue;
@@ -498,7 +531,7 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
                  shard.index, shard.count, failures);
       return 2;
     }
-    if (Status s = write_file(out_dir / manifest_name(shard.index, shard.count), manifest_json(manifest)); !s) {
+    if (Status s = eval::write_text_file(out_dir / manifest_name(shard.index, shard.count), manifest_json(manifest)); !s) {
       log::error("{}", s.message());
       return 2;
     }
@@ -514,7 +547,7 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   std::set<fs::path> written;
   for (const std::string& folder : folders) written.insert((out_dir / folder).lexically_normal());
   if (earlier) remove_stale_runs(out_dir / "runs", written);
-  if (Status s = write_file(out_dir / kEvalMarker, "written by hanav eval: an earlier evaluation here is replaced by the next\n");
+  if (Status s = eval::write_text_file(out_dir / kEvalMarker, "written by hanav eval: an earlier evaluation here is replaced by the next\n");
       !s) {
     log::warn("{}", s.message());
   }

@@ -170,15 +170,28 @@ std::string run_json(const sim::EpisodeLog& log, const Costmap& map) {
   } else {
     doc["map"] = nullptr;
   }
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Status write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  // A new file renamed over the old one: a hard link to the old one (a merged evaluation's run
+  // folder, docs/scaling.md) keeps the old bytes, and a reader never sees half a file.
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
   if (!file) return Status::invalid(path.string() + ": cannot create the file (" + std::strerror(errno) + ")");
   file.write(text.data(), static_cast<std::streamsize>(text.size()));
   file.close();
-  if (!file) return Status::invalid(path.string() + ": cannot write the file (" + std::strerror(errno) + ")");
+  std::error_code ec;
+  if (!file) {
+    std::filesystem::remove(tmp, ec);
+    return Status::invalid(path.string() + ": cannot write the file (" + std::strerror(errno) + ")");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    return Status::invalid(path.string() + ": cannot write the file (" + ec.message() + ")");
+  }
   return Status::ok();
 }
 

@@ -48,7 +48,9 @@ std::string run_json(const sim::EpisodeLog& log, const Costmap& map);
 // Writes the CSV files into `folder` (created when missing), replacing older ones.
 Status write_log_files(const sim::EpisodeLog& log, const std::filesystem::path& folder);
 
-// Writes `text` to `path` as is (binary, no newline translation); a status naming the file on error.
+// Writes `text` to `path` as is (binary, no newline translation) through PATH.tmp renamed over
+// `path` (a hard link to the old file keeps its bytes; no reader sees half a file); a status naming
+// the file on error.
 Status write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace hanav::framework::eval

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -146,11 +147,7 @@ Status write_stored_run(const fs::path& folder, StoredRun run) {
   }
   if (ec) return Status::invalid(fmt::format("{}: cannot list the run folder: {}", folder.string(), ec.message()));
   std::sort(run.files.begin(), run.files.end(), [](const RunFileSize& a, const RunFileSize& b) { return a.name < b.name; });
-  const fs::path tmp = folder / (std::string(kRunRecordFile) + ".tmp");
-  if (Status s = write_text_file(tmp, stored_run_json(run)); !s) return s;
-  fs::rename(tmp, folder / kRunRecordFile, ec);
-  if (ec) return Status::invalid(fmt::format("{}: cannot rename {}: {}", folder.string(), tmp.filename().string(), ec.message()));
-  return Status::ok();
+  return write_text_file(folder / kRunRecordFile, stored_run_json(run));  // a new file renamed into place
 }
 
 Status read_stored_run(const fs::path& folder, StoredRun& out) {

@@ -4,6 +4,8 @@
   page_check.py state DOM_FILE EXPR...     every Python expression EXPR holds for `s`, the page's
                                            state (the JSON in <pre id="hanav-state">)
   page_check.py rect DOM_FILE KEY          prints the page rectangle s[KEY] as X0,Y0,X1,Y1
+  page_check.py box DOM_FILE KEY MARGIN   prints the page rectangle around the disc s[KEY] (canvas
+                                           x, y, r in the map view s['view_rect']) grown by MARGIN
   page_check.py png PNG W H X0,Y0,X1,Y1 R,G,B:MIN...
                                            the screenshot is W x H pixels and, inside the
                                            rectangle, at least MIN pixels have the colour R,G,B
@@ -80,6 +82,15 @@ def main(argv):
     if len(argv) == 4 and argv[1] == "rect":
         r = page_state(argv[2])[argv[3]]
         print(f"{int(r['left'])},{int(r['top'])},{int(r['right'])},{int(r['bottom'])}")
+        return 0
+    if len(argv) == 5 and argv[1] == "box":
+        s = page_state(argv[2])
+        d, v, m = s[argv[3]], s["view_rect"], float(argv[4])
+        if d is None:
+            sys.exit(f"{argv[2]}: {argv[3]} was not drawn")
+        # The canvas is drawn at its own size (860 x 620) inside the view rectangle's 1 px border.
+        x, y, r = v["left"] + 1 + d["x"], v["top"] + 1 + d["y"], d["r"] + m
+        print(f"{int(x - r)},{int(y - r)},{int(x + r) + 1},{int(y + r) + 1}")
         return 0
     if len(argv) >= 7 and argv[1] == "png":
         width, height, channels, rows = png_pixels(argv[2])

@@ -34,10 +34,13 @@ $check state "$work/played.html" "s['ready']" "s['errors'] == []" "s['notes'] ==
 step "a frame in the back-off shows the robot, the human and the plans"
 chrome --virtual-time-budget=5000 --dump-dom "file://$work/run/player.html#t=14" > "$work/t14.html"
 $check state "$work/t14.html" "abs(s['t'] - 14) < 0.06" "s['humans_shown'] == 1" "s['bands_drawn'] >= 1" "s['errors'] == []"
-rect=$($check rect "$work/t14.html" view_rect)
+robot_box=$($check box "$work/t14.html" robot_px 4)
+human_box=$($check box "$work/t14.html" human_px 4)
 chrome --virtual-time-budget=5000 --screenshot="$work/t14.png" "file://$work/run/player.html#t=14" > /dev/null
-# The robot's outline (#3949ab) and the human's (#e65100) inside the map view.
-$check png "$work/t14.png" $W $H "$rect" 57,73,171:60 230,81,0:30
+# The robot's outline (#3949ab) around the robot's pose, the human's (#e65100) around his: drawn
+# where the state says they are (the legend and the start square are elsewhere).
+$check png "$work/t14.png" $W $H "$robot_box" 57,73,171:40
+$check png "$work/t14.png" $W $H "$human_box" 230,81,0:25
 
 step "figures export as PNG and PDF at their own size (tools/export_figure)"
 "$hanav" run "$src/configs/scenarios/narrow_corridor_insisting.yaml" --pipeline "$src/configs/pipelines/cohan.yaml" \
@@ -45,8 +48,8 @@ step "figures export as PNG and PDF at their own size (tools/export_figure)"
 grep -q '>14.0 s</text>' "$work/run/snapshots.svg"
 "$src/tools/export_figure" "$work/run/timeseries.svg" png "$work/ts.png" 2 > /dev/null
 read -r tw th < <(sed -n 's/.*<svg[^>]* width="\([0-9]*\)" height="\([0-9]*\)".*/\1 \2/p' "$work/run/timeseries.svg" | head -1)
-# The forward-speed curve in its DualBand green (#2ca02c) is in the picture.
-$check png "$work/ts.png" $((2 * tw)) $((2 * th)) "0,0,$((2 * tw)),$((2 * th))" 44,160,44:200
+# The forward-speed curve in its DualBand green (#2ca02c) is in the picture, below the legend row.
+$check png "$work/ts.png" $((2 * tw)) $((2 * th)) "0,120,$((2 * tw)),$((2 * th))" 44,160,44:200
 "$src/tools/export_figure" "$work/run/snapshots.svg" pdf "$work/snap.pdf" > /dev/null
 head -c 5 "$work/snap.pdf" | grep -q '%PDF-'
 read -r sw sh < <(sed -n 's/.*<svg[^>]* width="\([0-9]*\)" height="\([0-9]*\)".*/\1 \2/p' "$work/run/snapshots.svg" | head -1)

@@ -89,6 +89,38 @@ TEST_F(EvalShards, FourShardsMergedGiveTheUnshardedSummary) {
   const auto in_place = run_hanav("eval --merge " + shared.string() + " --out " + shared.string());
   ASSERT_EQ(in_place.exit_code, 0) << in_place.out;
   EXPECT_EQ(simulated(shared / "summary.json"), simulated(*full_ / "summary.json"));
+  // The merged folders are hard links; running a shard again (other results) must not change them.
+  const fs::path linked = scratch("relinked_shard");
+  fs::copy(shard_dir(1), linked, fs::copy_options::recursive);
+  const fs::path out2 = scratch("merged_links");
+  ASSERT_EQ(run_hanav("eval --merge " + linked.string() + shards({2, 3, 4}) + " --out " + out2.string()).exit_code, 0);
+  std::string steps;
+  for (const auto& e : fs::recursive_directory_iterator(linked / "runs"))
+    if (e.path().filename() == "steps.csv") steps = fs::relative(e.path(), linked).string();
+  ASSERT_FALSE(steps.empty());
+  const std::string before = read(out2 / steps);
+  ASSERT_EQ(run_hanav(kEval + " --set run.timeout=8 --shard 1/4 --out " + linked.string() + " 2>/dev/null").exit_code, 0);
+  EXPECT_NE(read(linked / steps), before);  // the shard's own file is the new run's
+  EXPECT_EQ(read(out2 / steps), before);    // the merged one kept its bytes
+}
+
+TEST_F(EvalShards, RunsThatWouldShareAFolderAreRefusedBeforeAnythingRuns) {
+  const std::string open_space = kSource + "/configs/scenarios/open_space.yaml";
+  const auto r = run_hanav("eval " + open_space + " " + open_space + " --repetitions 1 --out " + scratch("shared_folder").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("two runs would share the folder runs/open_space/teb_baseline/seed_1"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(scratch("shared_folder") / "runs"));
+  // A manifest naming a folder outside runs/ is refused (it could make merge delete elsewhere).
+  const fs::path evil = scratch("evil");
+  fs::copy(shard_dir(3), evil, fs::copy_options::recursive);
+  std::string manifest = read(evil / "shard_3_of_4.json");
+  const std::size_t at = manifest.find("\"folder\": \"runs/");
+  ASSERT_NE(at, std::string::npos);
+  manifest.replace(at, 16, "\"folder\": \"runs/../../");
+  std::ofstream(evil / "shard_3_of_4.json") << manifest;
+  const auto m = run_hanav("eval --merge" + shards({1, 2, 4}) + " " + evil.string() + " --out " + scratch("evil_out").string());
+  EXPECT_EQ(m.exit_code, 2) << m.out;
+  EXPECT_NE(m.out.find("not one under runs/"), std::string::npos) << m.out;
 }
 
 TEST_F(EvalShards, MissingDoubledAndForeignShardsAreRefusedByName) {

@@ -348,6 +348,8 @@ TEST(EvalLogIo, GlobalPlanCostmapsAndRunJson) {
   EXPECT_NE(run.find("\"file\": \"map.png\""), std::string::npos);
   EXPECT_NE(run.find("\"origin_x\": -1.0"), std::string::npos);
   EXPECT_NE(ev::run_json(log, hanav::Costmap()).find("\"map\": null"), std::string::npos);
+  log.pipeline = "caf\xe9";  // not UTF-8 (a name from a Latin-1 file): replaced, not an exception
+  EXPECT_NE(ev::run_json(log, hanav::Costmap()).find("\"pipeline\": \"caf\xef\xbf\xbd\""), std::string::npos);
 }
 
 TEST(EvalPlayer, EmbedsTheRunsFilesAsDataThatCannotBreakOutOfTheScript) {

@@ -7,7 +7,7 @@
 'use strict';
 
 const state = {ready: false, frame: 0, frames: 0, t: 0, playing: false, ended: false, speed: 1,
-  errors: [], notes: [], humans_shown: 0, bands_drawn: 0, load_ms: 0, load_parts_ms: null, drawn: 0, bench: null};
+  errors: [], notes: [], robot_px: null, human_px: null, humans_shown: 0, bands_drawn: 0, load_ms: 0, load_parts_ms: null, drawn: 0, bench: null};
 window.hanavPlayer = state;
 window.addEventListener('error', (e) => { state.errors.push(String(e.message)); publishState(); });
 
@@ -260,6 +260,7 @@ function drawMap(k) {
       ctx.font = '11px sans-serif'; ctx.textAlign = 'left';
       for (let i = g.begin; i < g.end; ++i) {
         const id = humans.id[i], isBanded = banded.has(id);
+        if (i === g.begin) state.human_px = {x: sx(humans.x[i]), y: sy(humans.y[i]), r: humans.radius[i] * zoom.scale};
         ctx.lineWidth = isBanded ? 2.5 : 1.2;
         disc(humans.x[i], humans.y[i], humans.radius[i], isBanded ? BANDED : HUMAN, HUMAN_FILL, false);
         ctx.lineWidth = 1;
@@ -289,6 +290,7 @@ function drawMap(k) {
     }
   }
   if (N > 0) {
+    state.robot_px = {x: sx(steps.x[k]), y: sy(steps.y[k]), r: robotRadius * zoom.scale};
     ctx.lineWidth = 2;
     disc(steps.x[k], steps.y[k], robotRadius, ROBOT, ROBOT_FILL, false);
     ctx.lineWidth = 1;
@@ -473,7 +475,9 @@ series.onclick = (e) => {
 view.onwheel = (e) => {
   e.preventDefault();
   const r = view.getBoundingClientRect(), px = e.clientX - r.left, py = e.clientY - r.top;
-  const x = wx(px), y = wy(py), f = e.deltaY < 0 ? 1.25 : 0.8;
+  const x = wx(px), y = wy(py);
+  // Between 1/50 and 1000 times the whole-map scale (beyond, axis steps vanish in rounding).
+  const f = Math.min(Math.max(zoom.scale * (e.deltaY < 0 ? 1.25 : 0.8), home.scale / 50), home.scale * 1000) / zoom.scale;
   zoom.scale *= f; zoom.cx = x - (x - zoom.cx) / f; zoom.cy = y - (y - zoom.cy) / f;
   draw();
 };
