@@ -88,6 +88,7 @@ int run_soak(const GlobalOptions& options, const SoakCommandOptions& soak) {
   request.registry = &registry;
   request.seed = soak.seed ? static_cast<std::uint64_t>(*soak.seed) : sc.run.seed;
   request.sample_every_s = soak.every;
+  request.log_plan_context = false;
   request.on_sample = [&](double t, sim::EpisodeLog& log) {
     Window w;
     w.t = t;

@@ -237,7 +237,7 @@ Status run_episode(const EpisodeRequest& request, EpisodeLog& log) {
         sample_cycle.plan_count = static_cast<std::uint32_t>(log.plan_knots.size()) - sample_cycle.plan_begin;
         for (const GoalBelief& b : runner->goal_beliefs()) log.beliefs.push_back({t, b.human_id, b.goal.x, b.goal.y, b.probability});
         log.cycles.push_back(sample_cycle);
-        plan_context.record(t, *runner, log);
+        if (request.log_plan_context) plan_context.record(t, *runner, log);
         if (cycle.status.code() == StatusCode::kStalled || cycle.status.code() == StatusCode::kOscillating)
           log.planner_events.push_back({t, cycle.status.code(), cycle.status.message()});
         // An unreachable goal: the global planner finds no path. An event when it starts, and the

@@ -41,6 +41,10 @@ struct EpisodeRequest {
   // and costmaps). Empty: not called.
   std::function<void(double t, EpisodeLog& log)> on_sample;
   double sample_every_s = 60.0;
+  // False: the log gets no global paths and no costmap pictures (what the episode player shows
+  // besides the plans). `hanav soak` drops its log anyway, and encoding a picture every second
+  // would only churn the allocator it watches.
+  bool log_plan_context = true;
 };
 
 // Runs the episode to its end (goal, timeout, or a fault) and fills `log`. A non-ok status means
