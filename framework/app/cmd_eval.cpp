@@ -395,7 +395,6 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
   {
     std::map<std::string, std::size_t> first_job;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
-      const std::string& label = pipelines[jobs[i].scenario][jobs[i].pipeline].label;
       const std::string& spec_name = pipelines[jobs[i].scenario][jobs[i].pipeline].spec.name;
       if (spec_name.empty() || spec_name == "." || spec_name == ".." || spec_name.find_first_of("/\\") != std::string::npos) {
         log::error("eval: pipeline name '{}' cannot name a run folder (no '/', '\\', '.' or '..')", spec_name);
@@ -411,7 +410,6 @@ int run_eval(const GlobalOptions& options, const EvalCommandOptions& eval_option
                    eval_options.scenarios[b.scenario], pipelines[b.scenario][b.pipeline].spec.file.string());
         return 2;
       }
-      (void)label;
     }
   }
   manifest.hanav_version = HANAV_VERSION_STRING;

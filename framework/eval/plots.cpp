@@ -297,18 +297,19 @@ std::string timeseries_svg(const sim::EpisodeLog& log) {
     svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" {} font-size=\"12\" font-weight=\"bold\">{}</text>\n", p.left,
                        p.top - 6, kFont, label);
   };
-  draw_axes(svg, speed, "m/s", false);
-  labelled(speed, "forward speed v<tspan baseline-shift=\"sub\" font-size=\"9\">x</tspan> (negative: reversing)");
-  draw_level(svg, speed, 0.0, "0");
-  draw_series(svg, speed, log, cmd_vx, "stroke=\"#555\" stroke-width=\"1.2\" stroke-dasharray=\"5,3\"");
-  draw_mode_series(svg, speed, log, vx);
-  draw_events(svg, speed, log);
-  draw_axes(svg, turn, "rad/s", false);
-  labelled(turn, "angular speed ω (positive: turning left)");
-  draw_level(svg, turn, 0.0, "0");
-  draw_series(svg, turn, log, cmd_omega, "stroke=\"#555\" stroke-width=\"1.2\" stroke-dasharray=\"5,3\"");
-  draw_mode_series(svg, turn, log, omega);
-  draw_events(svg, turn, log);
+  // A signed speed: the actual coloured by mode, the command dashed beside it, a zero line.
+  const auto speed_panel = [&](const Panel& p, const char* unit, const char* label, const std::vector<double>& actual,
+                               const std::vector<double>& command) {
+    draw_axes(svg, p, unit, false);
+    labelled(p, label);
+    draw_level(svg, p, 0.0, "0");
+    draw_series(svg, p, log, command, "stroke=\"#555\" stroke-width=\"1.2\" stroke-dasharray=\"5,3\"");
+    draw_mode_series(svg, p, log, actual);
+    draw_events(svg, p, log);
+  };
+  speed_panel(speed, "m/s", "forward speed v<tspan baseline-shift=\"sub\" font-size=\"9\">x</tspan> (negative: reversing)", vx,
+              cmd_vx);
+  speed_panel(turn, "rad/s", "angular speed ω (positive: turning left)", omega, cmd_omega);
   draw_axes(svg, dist, "m", true);
   labelled(dist, "distance to each human (centres)");
   draw_level(svg, dist, log.robot_radius + human_radius, "contact", true);

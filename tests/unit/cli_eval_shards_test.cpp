@@ -22,12 +22,7 @@ const std::string kEval = "eval " + kSource + "/configs/scenarios/open_space.yam
                           "/configs/scenarios/narrow_passage.yaml --pipeline " + kSource +
                           "/configs/pipelines/teb_baseline.yaml --repetitions 2 --jobs 2";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return hanav::testing::read_text(p); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("shards_" + name);

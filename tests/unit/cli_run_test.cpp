@@ -17,12 +17,7 @@ using hanav::testing::run_hanav;
 const std::string kSource = HANAV_SOURCE_DIR;
 const std::string kOpenSpace = kSource + "/configs/scenarios/open_space.yaml";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return hanav::testing::read_text(p); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("cli_run_" + name);
