@@ -10,20 +10,19 @@ namespace hanav::plugins {
 
 namespace {
 
-// Heap order: true when `a` should be expanded after `b` (lower f first, then higher g, then
-// lower index), so std::push_heap/pop_heap keep the best entry at the front.
-bool worse(const double af, const double ag, const std::uint32_t ai, const double bf, const double bg,
-           const std::uint32_t bi) {
-  if (af != bf) return af > bf;
-  if (ag != bg) return ag < bg;
-  return ai > bi;
-}
+// Step lengths in fixed-point units of 1/kStraight cell.
+constexpr double kStraight = 65536.0;
+constexpr double kDiagonal = std::numbers::sqrt2 * kStraight;
 
-// Octile distance in cells: the cost of the cheapest 8-connected path over free cells.
-double octile(int dx, int dy) {
-  const int ax = std::abs(dx);
-  const int ay = std::abs(dy);
-  return std::numbers::sqrt2 * std::min(ax, ay) + std::abs(ax - ay);
+std::uint64_t fixed(double cells) { return static_cast<std::uint64_t>(std::llround(cells)); }
+
+// Octile distance in fixed-point units: the cost of the cheapest 8-connected path over free cells,
+// rounded as the free cells' own step costs are, so it never exceeds a path's cost.
+std::uint64_t octile(int dx, int dy) {
+  const auto ax = static_cast<std::uint64_t>(std::abs(dx));
+  const auto ay = static_cast<std::uint64_t>(std::abs(dy));
+  const std::uint64_t diagonal = std::min(ax, ay);
+  return fixed(kDiagonal) * diagonal + fixed(kStraight) * (std::max(ax, ay) - diagonal);
 }
 
 Status outside_message(const char* which, const Pose2D& pose, const Costmap& costmap) {
@@ -36,6 +35,13 @@ Status outside_message(const char* which, const Pose2D& pose, const Costmap& cos
 }
 
 }  // namespace
+
+bool AStarPlanner::worse(const OpenEntry& a, const OpenEntry& b) {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.off_line != b.off_line) return a.off_line > b.off_line;
+  if (a.g != b.g) return a.g < b.g;
+  return a.index > b.index;
+}
 
 ParamSchema AStarPlanner::schema() {
   ParamSchema schema;
@@ -60,8 +66,10 @@ Status AStarPlanner::configure(const Params& params, PluginHost& /*host*/) {
   for (int c = 0; c < 256; ++c) {
     const bool obstacle = c == cost::kUnknown ? !allow_unknown : c >= lethal_cost;
     const int costed = c == cost::kUnknown ? cost::kMaxNonObstacle : c;
-    step_factor_[static_cast<std::size_t>(c)] =
-        obstacle ? 0.0 : 1.0 + cost_factor * costed / static_cast<double>(cost::kMaxNonObstacle);
+    const double factor = obstacle ? 0.0 : 1.0 + cost_factor * costed / static_cast<double>(cost::kMaxNonObstacle);
+    step_factor_[static_cast<std::size_t>(c)] = factor;
+    straight_step_[static_cast<std::size_t>(c)] = fixed(kStraight * factor);
+    diagonal_step_[static_cast<std::size_t>(c)] = fixed(kDiagonal * factor);
   }
   configured_ = true;
   return Status::ok();
@@ -118,17 +126,20 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   };
   const std::uint32_t start_index = index_of(sx, sy);
   const std::uint32_t goal_index = index_of(gx, gy);
-  const auto push = [this](double f, double g, std::uint32_t index) {
-    open_.push_back({f, g, index});
-    std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
-      return worse(a.f, a.g, a.index, b.f, b.g, b.index);
-    });
+  // How far a cell is off the straight start-goal line (twice the triangle's area, in cells²).
+  const auto off_line = [&](int x, int y) {
+    const std::int64_t cross = static_cast<std::int64_t>(x - sx) * (gy - sy) - static_cast<std::int64_t>(y - sy) * (gx - sx);
+    return static_cast<std::uint64_t>(cross < 0 ? -cross : cross);
+  };
+  const auto push = [&](std::uint64_t f, std::uint64_t g, std::uint32_t index, int x, int y) {
+    open_.push_back({f, off_line(x, y), g, index});
+    std::push_heap(open_.begin(), open_.end(), worse);
   };
 
-  g_[start_index] = 0.0;
+  g_[start_index] = 0;
   parent_[start_index] = start_index;
   seen_[start_index] = generation_;
-  push(octile(gx - sx, gy - sy), 0.0, start_index);
+  push(octile(gx - sx, gy - sy), 0, start_index, sx, sy);
 
   // Neighbour offsets: 4 orthogonal, then 4 diagonal (fixed order for determinism).
   static constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
@@ -136,9 +147,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   long expanded = 0;
   bool found = false;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
-      return worse(a.f, a.g, a.index, b.f, b.g, b.index);
-    });
+    std::pop_heap(open_.begin(), open_.end(), worse);
     const OpenEntry current = open_.back();
     open_.pop_back();
     if (closed_[current.index] == generation_ || current.g > g_[current.index]) continue;  // stale entry
@@ -155,16 +164,16 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
       const int ny = cy + kDy[k];
       if (nx < 0 || ny < 0 || nx >= size_x || ny >= size_y) continue;
       const std::uint32_t next = index_of(nx, ny);
-      const double factor = step_factor_[cells[next]];
-      if (factor <= 0.0 || closed_[next] == generation_) continue;
+      const std::uint8_t c = cells[next];
+      if (!traversable(c) || closed_[next] == generation_) continue;
       const bool diagonal = k >= 4;
       if (diagonal && !traversable(cells[index_of(nx, cy)]) && !traversable(cells[index_of(cx, ny)])) continue;
-      const double g = current.g + (diagonal ? std::numbers::sqrt2 : 1.0) * factor;
+      const std::uint64_t g = current.g + (diagonal ? diagonal_step_[c] : straight_step_[c]);
       if (seen_[next] == generation_ && g >= g_[next]) continue;
       seen_[next] = generation_;
       g_[next] = g;
       parent_[next] = current.index;
-      push(g + octile(gx - nx, gy - ny), g, next);
+      push(g + octile(gx - nx, gy - ny), g, next, nx, ny);
     }
   }
   if (statistics != nullptr) statistics->expanded_cells = expanded;
@@ -187,6 +196,14 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
     path[i] = {p.x, p.y, 0.0};
   }
   path.back() = goal;
+  double cost_cells = 0.0;  // the step costs in cells, exact (the search compared them rounded)
+  for (std::size_t i = 1; i < cell_path_.size(); ++i) {
+    const std::uint32_t a = cell_path_[i - 1];
+    const std::uint32_t b = cell_path_[i];
+    const auto width = static_cast<std::uint32_t>(size_x);
+    const bool diagonal = a % width != b % width && a / width != b / width;
+    cost_cells += (diagonal ? std::numbers::sqrt2 : 1.0) * step_factor_[cells[cell_path_[i]]];
+  }
   double length = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double dx = path[i + 1].x - path[i].x;
@@ -195,7 +212,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
     length += std::hypot(dx, dy);
   }
   if (statistics != nullptr) {
-    statistics->cost = g_[goal_index] * costmap.resolution();
+    statistics->cost = cost_cells * costmap.resolution();
     statistics->length_m = length;
   }
   return Status::ok();

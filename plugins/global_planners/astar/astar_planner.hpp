@@ -15,8 +15,16 @@
 // Cost Paths"): the heuristic is the octile distance, the exact cost of an 8-connected path on free
 // cells, hence admissible and consistent because every step factor is >= 1; the returned path is
 // optimal for the step costs above. A diagonal move is not allowed between two blocked orthogonal
-// neighbours (it would squeeze through a gap of zero width); passing one blocked corner is. Ties
-// on f go to the larger g (nearer the goal), then to the lower cell index: same inputs, same path.
+// neighbours (it would squeeze through a gap of zero width); passing one blocked corner is.
+//
+// Ties: costs are added and compared in fixed point (1/65536 cell; step costs and heuristic
+// rounded alike, so the heuristic stays consistent), so every path of a band of equal-cost paths
+// has exactly the same f. Ties on f go to the cell nearest the straight start-goal line (the
+// cross-product tie-break of Patel's "Amit's A* pages"), then to the larger g (nearer the goal),
+// then to the lower cell index: of the equal-cost paths, the one along the straight line, found
+// with about one expansion per path cell; same inputs, same path. With floating-point sums the
+// ties were decided by rounding noise and the search widened over the whole band (about 40
+// expansions per path cell; issue #12).
 //
 // Output: world poses at cell centres; the first is the exact start pose (its own heading), the
 // last the exact goal pose; every other heading points at the next pose. Statistics: `cost` is the
@@ -47,18 +55,24 @@ class AStarPlanner final : public GlobalPlanner {
 
  private:
   struct OpenEntry {
-    double f = 0.0;
-    double g = 0.0;
+    std::uint64_t f = 0;
+    std::uint64_t off_line = 0;  // |cross product| of (cell - start) and (goal - start)
+    std::uint64_t g = 0;
     std::uint32_t index = 0;
   };
+  // Heap order: true when `a` should be expanded after `b`.
+  static bool worse(const OpenEntry& a, const OpenEntry& b);
   void prepare_buffers(std::size_t cells);
   [[nodiscard]] bool traversable(std::uint8_t cost) const { return step_factor_[cost] > 0.0; }
 
-  // Per cost value: the step multiplier, or 0 for an obstacle.
+  // Per cost value: the step multiplier, or 0 for an obstacle; and the straight and diagonal step
+  // costs in fixed point (1/65536 cell), which the search adds and compares exactly.
   std::array<double, 256> step_factor_{};
+  std::array<std::uint64_t, 256> straight_step_{};
+  std::array<std::uint64_t, 256> diagonal_step_{};
   bool configured_ = false;
 
-  std::vector<double> g_;
+  std::vector<std::uint64_t> g_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> seen_;    // == generation_: g_ and parent_ are valid for this search
   std::vector<std::uint32_t> closed_;  // == generation_: expanded in this search

@@ -99,6 +99,9 @@ double PathTracking::remaining() const {
 double PathTracking::first_contact(Vector2 centre, double half_width, double look_ahead) const {
   if (empty()) return -1.0;
   if (dot(centre - progress_point(), direction()) <= 0.0) return -1.0;  // beside or behind
+  // A point of the path within look_ahead of arc length is within look_ahead in a straight line:
+  // farther than that and half_width, nothing on the way can touch (most agents of a crowd).
+  if ((centre - progress_point()).norm() > look_ahead + half_width + 1e-9) return -1.0;
   double travelled = 0.0;  // arc length from the progress point to the start of the piece
   for (std::size_t i = segment_; i + 1 < path_.size() && travelled <= look_ahead; ++i) {
     const Vector2 a = i == segment_ ? progress_point() : point(i);

@@ -91,6 +91,30 @@ TEST(AStarPlanner, FreeGridPathHasOctileLength) {
   expect_connected(map, p.path);
 }
 
+// On free cells every cell of the band of equal-cost paths has the same f, so only the tie rule
+// keeps A* narrow: with exact (fixed-point) costs and ties to the cell nearest the straight line
+// it walks along that line to the goal. Float costs broke those ties by rounding noise and
+// expanded the whole band: 11 900 cells for a 300-cell path in a crowd of 200 humans (issue #12).
+TEST(AStarPlanner, EqualCostPathsDoNotWidenTheSearch) {
+  const Costmap map = grid(400, 300);
+  Planner p;
+  for (const auto& [gx, gy] : {std::pair{390, 290}, std::pair{390, 150}, std::pair{250, 290}, std::pair{390, 10}}) {
+    ASSERT_TRUE(p.plan(map, centre(map, 5, 10), centre(map, gx, gy)));
+    const long path_cells = static_cast<long>(p.path.size());
+    EXPECT_LE(p.stats.expanded_cells, 2 * path_cells) << "goal (" << gx << ", " << gy << "), path of " << path_cells;
+    const int dx = std::abs(gx - 5);
+    const int dy = std::abs(gy - 10);
+    EXPECT_NEAR(p.stats.cost, (std::min(dx, dy) * std::numbers::sqrt2 + std::abs(dx - dy)) * kRes, 1e-3 * kRes);
+    // Of the equal-cost paths, the one along the straight line: no cell a cell or more off it.
+    for (const Pose2D& pose : p.path) {
+      const auto [mx, my] = cell_of(map, pose);
+      const double off = std::abs(static_cast<double>(mx - 5) * dy - static_cast<double>(my - 10) * (gx - 5)) /
+                         std::hypot(gx - 5, gy - 10);
+      EXPECT_LT(off, 1.0) << "cell (" << mx << ", " << my << ") on the way to (" << gx << ", " << gy << ")";
+    }
+  }
+}
+
 TEST(AStarPlanner, EndsAreExactAndHeadingsFollowThePath) {
   const Costmap map = grid(30, 20);
   Planner p;
