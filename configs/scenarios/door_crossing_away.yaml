@@ -10,7 +10,7 @@
 # standing human (id 2) stands in its middle, at (9.5, 3.0): 1.1 m of floor on each side of him, so
 # the robot (radius 0.34 m) passes him within about 1 m on either side, inside the reach of the human
 # layers (1.254 m). The goal (12, 1.6) is below the opening: the way above him is the shorter one
-# (with cohan the whole run is 13.04 m passing above him, 13.24 m passing below). He has his back to the door (yaw -0.79, down and to the right):
+# (with cohan the whole run is 13.34 m passing above him, 13.57 m passing below). He has his back to the door (yaw -0.79, down and to the right):
 # the way above him is behind him, the way below in front of him. door_crossing_facing.yaml has him
 # facing the door; the human_visibility layer is what tells the two apart (Fig. 4).
 #

@@ -10,7 +10,7 @@
 # standing human (id 2) stands in its middle, at (9.5, 3.0): 1.1 m of floor on each side of him, so
 # the robot (radius 0.34 m) passes him within about 1 m on either side, inside the reach of the human
 # layers (1.254 m). The goal (12, 1.6) is below the opening: the way above him is the shorter one
-# (with cohan the whole run is 13.04 m passing above him, 13.24 m passing below). He faces the door (yaw 2.36, up and to the left): he sees the
+# (with cohan the whole run is 13.34 m passing above him, 13.57 m passing below). He faces the door (yaw 2.36, up and to the left): he sees the
 # robot come in, and the way above him is in front of him. door_crossing_away.yaml turns him round.
 #
 # The walking human (id 1) starts behind the partition, comes through the opening above the standing

@@ -9,7 +9,7 @@
 # human (0.6 m), never both (1.28 m). The rooms at either end are where an agent can clear the way
 # left or right. With the robot at 0.7 m/s and the human at 1.0 m/s the robot reaches the corridor's
 # mouth as the human comes through: it retreats about 1 m into its room and to one side and lets him
-# pass (cohan: DualBand only, 37 s; the paper's Table I: 23.5 m path, 48 s). The deep-inside case,
+# pass (cohan: DualBand only, 38 s; the paper's Table I: 23.5 m path, 48 s). The deep-inside case,
 # where the robot has to back off out of the corridor (Backoff), is narrow_corridor_insisting.yaml.
 hanav_scenario: 1
 name: narrow_corridor

@@ -31,7 +31,7 @@ humans:
     params: {attitude: cooperative}
 
 run:
-  pipeline: ../pipelines/cohan.yaml     # the demo also runs teb_baseline, which completes later (52.5 s)
+  pipeline: ../pipelines/cohan.yaml     # the demo also runs teb_baseline (46.8 s, cohan 47.8 s)
   sim_dt: 0.05
   timeout: 90.0
   seed: 1

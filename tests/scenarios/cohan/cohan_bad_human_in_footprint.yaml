@@ -1,7 +1,7 @@
 # CoHAN bad-input behaviour test: humans appearing inside the robot's footprint (a tracker ghost of the
 # robot, or a person "teleported" onto it). Human 1 (`static`) stands on the robot's start from t = 0;
 # human 2 (`scripted`) appears at t = 7 s exactly where the robot is at that moment (robot at
-# (5.49, 3.51) in this run, seed 1, no noise) and walks off ahead of it to the lower right. Expected
+# (5.80, 3.49) in this run, seed 1, no noise; re-measured 2026-12-24) and walks off ahead of it to the lower right. Expected
 # (cohan_modes README, "Behaviour on bad input"): a human inside the footprint is ignored (no candidate,
 # no band; reason "human N inside the robot footprint: ignored"); once outside it is assessed normally
 # (human 2 ahead: DualBand). The two overlaps are created by the input and each counts as one contact,
@@ -27,7 +27,7 @@ humans:
     start: [2.0, 3.0, 1.5708]     # on the robot's start, from t = 0
   - id: 2
     model: scripted
-    start: [5.49, 3.51, -0.4]     # where the robot is at t = 7 s
+    start: [5.80, 3.49, -0.4]     # where the robot is at t = 7 s
     start_time: 7.0
     waypoints: [[11.5, 1.0]]
     speed: 1.0

@@ -6,7 +6,8 @@
 # He has his back to the door, so the way above him is behind him (the human_visibility layer): the
 # robot takes the longer way below him, in front of him, as the paper's Fig. 4.
 # Measured, seed 1 (no perception noise, so every seed gives this run):
-# closest 0.913 m (human 2; human 1: 1.12 m), goal at 23.8 s, path 13.24 m.
+# closest 0.912 m (human 2; human 1: 1.00 m), goal at 24.5 s, path 13.57 m (2026-12-24, after A*'s
+# exact ties; before: 0.913 m, 23.8 s, 13.24 m).
 # tests/scenarios/hateb_scenarios_test.cpp (CohanDoorCrossing) runs this file and its twin and checks
 # the side each passes him on and that the run with his back turned is the longer one.
 hanav_scenario: 1
@@ -47,7 +48,7 @@ run:
 expect:
   success: true
   collisions: 0
-  min_human_distance: 0.9       # measured 0.913
+  min_human_distance: 0.9       # measured 0.912
   modes_visited: [DualBand]
   modes_not_visited: [VelObs, Backoff]
   human_reached_goal: [1]

@@ -5,7 +5,8 @@
 # 0.94 m centre to centre; the band's penalty is soft, so a little less at the closest).
 # He faces the door, so the shorter way, above him, is in front of him: the robot takes it.
 # Measured, seed 1 (no perception noise, so every seed gives this run):
-# closest 0.921 m (human 2; human 1: 1.12 m), goal at 23.1 s, path 13.04 m.
+# closest 0.905 m (human 2; human 1: 1.00 m), goal at 23.85 s, path 13.34 m (2026-12-24, after A*'s
+# exact ties; before: 0.921 m, 23.1 s, 13.04 m).
 # tests/scenarios/hateb_scenarios_test.cpp (CohanDoorCrossing) runs this file and its twin and checks
 # the side each passes him on and that the run with his back turned is the longer one.
 hanav_scenario: 1
@@ -46,7 +47,7 @@ run:
 expect:
   success: true
   collisions: 0
-  min_human_distance: 0.9       # measured 0.921
+  min_human_distance: 0.9       # measured 0.905
   modes_visited: [DualBand]
   modes_not_visited: [VelObs, Backoff]
   human_reached_goal: [1]
