@@ -133,7 +133,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   };
   const auto push = [&](std::uint64_t f, std::uint64_t g, std::uint32_t index, int x, int y) {
     open_.push_back({f, off_line(x, y), g, index});
-    std::push_heap(open_.begin(), open_.end(), worse);
+    std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) { return worse(a, b); });
   };
 
   g_[start_index] = 0;
@@ -147,7 +147,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   long expanded = 0;
   bool found = false;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), worse);
+    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) { return worse(a, b); });
     const OpenEntry current = open_.back();
     open_.pop_back();
     if (closed_[current.index] == generation_ || current.g > g_[current.index]) continue;  // stale entry
