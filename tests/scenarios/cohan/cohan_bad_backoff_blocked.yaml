@@ -3,8 +3,9 @@
 # the room beyond the open end; a cooperative `conflict_aware` human (InHuS-like) walks in towards the
 # dead end, comes up to the robot and waits for it (it never steps aside and cannot pass). Left and
 # right are walls at every distance searched behind the robot, and behind it is the end wall, so the
-# backoff finds no free pose. Expected (cohan_modes README, "Behaviour on bad input"): DualBand, stuck
-# beside the still human (VelObs), Backoff with "left, right and behind are blocked, waiting in place",
+# backoff finds no free side. Expected (cohan_modes README, "Behaviour on bad input"): DualBand, stuck
+# beside the still human (VelObs), Backoff with both sides blocked: the step behind, into the 0.66 m
+# of floor left (measured: "to (0.52, 3.00) behind" at 7.1 s), and waiting there;
 # backoff_timeout (30 s) ends it, the robot is stuck again; the run ends on its timeout: success false,
 # no contact, the robot keeps its distance, the mode always one of the four, commands within the limits.
 #
@@ -40,7 +41,7 @@ humans:
 run:
   pipeline: ../../../configs/pipelines/cohan.yaml
   sim_dt: 0.05
-  timeout: 40.0                   # Backoff from ~7 s; its 30 s timeout falls inside the run
+  timeout: 40.0                   # Backoff from 7.1 s; its 30 s timeout falls inside the run
   seed: 1
 
 expect:

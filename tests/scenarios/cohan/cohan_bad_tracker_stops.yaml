@@ -4,7 +4,7 @@
 # from 3 s to 14 s: the robot plans with its band (DualBand), is stuck beside the still human
 # (VelObs) and backs off (Backoff, steps behind: no side is free in the corridor). At 14 s the human
 # walks into the alcove; the upper wall hides it from the robot (occlusion), so the simulated tracker
-# stops reporting the stuck human while it is still 4 m away. Expected (cohan_modes README, "Behaviour
+# stops reporting the stuck human while it is still far away (5.8 m at 14.5 s). Expected (cohan_modes README, "Behaviour
 # on bad input"): the vanished stuck human ends the backoff (after stuck_lost_after, 1 s); the policy
 # returns to SingleBand (no stale band), the robot drives through and reaches its goal; when it passes
 # the alcove the forgotten human is seen again (as a new, static one) without trouble. No contact.
@@ -39,7 +39,7 @@ humans:
 run:
   pipeline: ../../../configs/pipelines/cohan.yaml
   sim_dt: 0.05
-  timeout: 40.0                   # goal reached at ~35 s
+  timeout: 40.0                   # goal reached at 37.4 s (2026-12-24)
   seed: 1
 
 expect:
