@@ -74,6 +74,19 @@ hanav::Pose2D along(const hanav::Path& route, double s) {
   return route.back();
 }
 
+hanav::Pose2D robot_pose(const Fixture& f) {
+  const hanav::Costmap& map = f.costmap->costmap();
+  for (double s = 4.0; s < 40.0; s += 0.05) {
+    const hanav::Pose2D p = along(f.routes[0], s);
+    int mx = 0;
+    int my = 0;
+    if (map.world_to_map(p.x - std::cos(p.theta), p.y - std::sin(p.theta), mx, my) &&
+        map.at(static_cast<unsigned>(mx), static_cast<unsigned>(my)) == hanav::cost::kFree)
+      return p;
+  }
+  return along(f.routes[0], 4.0);
+}
+
 void predict_cycle(benchmark::State& state, std::string name, bool cold) {
   Fixture& f = fixture();
   if (!f.ready) {
@@ -97,7 +110,10 @@ void predict_cycle(benchmark::State& state, std::string name, bool cold) {
     return;
   }
   hanav::WorldSnapshot world;
-  world.robot.pose = along(f.routes[0], 4.0);  // on free floor, on the first human's way
+  // On the first human's way, from 4 m along it, at the first pose whose point 1 m behind (where
+  // behind_robot sends the humans, its default dist_behind) is free floor: the benchmark times
+  // predictions, not "goal in an obstacle" answers.
+  world.robot.pose = robot_pose(f);
   world.humans.resize(kHumans);
   std::vector<int> ids(kHumans);
   std::vector<hanav::HumanPrediction> out;
@@ -105,6 +121,8 @@ void predict_cycle(benchmark::State& state, std::string name, bool cold) {
   std::vector<hanav::TrackHistory> view(kHumans);
   std::vector<hanav::GoalBelief> beliefs;
   long cycle = 0;
+  long failed = 0;
+  std::string first_failure;
   for (auto _ : state) {
     state.PauseTiming();
     world.time = 0.1 * static_cast<double>(cycle);
@@ -131,9 +149,16 @@ void predict_cycle(benchmark::State& state, std::string name, bool cold) {
     request.history = view;
     request.beliefs = &beliefs;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(predictor->predict(request, out));
+    const hanav::Status status = predictor->predict(request, out);
+    benchmark::DoNotOptimize(status);
+    if (!status) {
+      ++failed;
+      if (first_failure.empty()) first_failure = status.message();
+    }
     ++cycle;
   }
+  // A benchmark of calls that fail measures the failure path: say so.
+  if (failed > 0) state.SkipWithError((std::to_string(failed) + " predict calls failed: " + first_failure).c_str());
   // Seconds per predicted human (printed with an SI prefix, e.g. "180us").
   state.counters["per_human"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * kHumans, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
