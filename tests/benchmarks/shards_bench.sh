@@ -6,7 +6,7 @@
 #   tests/benchmarks/shards_bench.sh [HANAV_BINARY] [WORK_DIR]      (about 3 minutes on 2 cores, 1 GB of disk)
 set -euo pipefail
 src="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-hanav=${1:-$src/build/framework/hanav}
+hanav=$(realpath "${1:-$src/build/framework/hanav}")  # absolute: the script changes directory
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 cd "$work"
