@@ -6,7 +6,8 @@
 #   tests/benchmarks/shards_bench.sh [HANAV_BINARY] [WORK_DIR]      (about 3 minutes on 2 cores, 1 GB of disk)
 set -euo pipefail
 src="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-hanav=$(realpath "${1:-$src/build/framework/hanav}")  # absolute: the script changes directory
+hanav=${1:-$src/build/framework/hanav}
+[[ "$hanav" == */* ]] && hanav=$(realpath "$hanav")  # a path is made absolute (the script changes directory); a bare name is found on PATH
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 cd "$work"

@@ -323,6 +323,10 @@ TEST(CohanBadInput, CommandsStayWithinTheLimitsTheModeIsDefinedAndTheRunEnds) {
     if (std::string(name) == "human_in_footprint") {
       EXPECT_NE(events.find(",end,,goal_reached"), std::string::npos) << events;
     }
+    // No free backoff pose: the policy says so and waits in place (not a step behind).
+    if (std::string(name) == "backoff_blocked") {
+      EXPECT_NE(events.find("left, right and behind are blocked, waiting in place"), std::string::npos) << events;
+    }
   }
 }
 

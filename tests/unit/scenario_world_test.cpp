@@ -350,8 +350,9 @@ TEST(ShippedScenarios, AllLoadWithoutProblemsAndExpand) {
     EXPECT_EQ(s->name, file.stem().string());
     EXPECT_FALSE(s->run.pipeline.empty()) << file;
     // Table I and the door crossing with the standing human run on CoHAN's holonomic PR2 (a
-    // differential-drive robot that meets the walking human late at that door does not clear his
-    // line, and the scripted human walks into it), the other scenarios on the differential-drive one.
+    // differential-drive robot meets the walking human late at that door and, before the A* of
+    // 2026-12-24, did not clear his line: the scripted human walked into it), the other scenarios on
+    // the differential-drive one.
     const bool holonomic = s->name == "open_space" || s->name == "narrow_passage" || s->name == "pillar_corridor" ||
                            s->name.starts_with("narrow_corridor") ||  // and its variants
                            s->name == "door_crossing_facing" || s->name == "door_crossing_away";

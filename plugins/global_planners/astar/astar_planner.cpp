@@ -18,11 +18,11 @@ std::uint64_t fixed(double cells) { return static_cast<std::uint64_t>(std::llrou
 
 // Octile distance in fixed-point units: the cost of the cheapest 8-connected path over free cells,
 // rounded as the free cells' own step costs are, so it never exceeds a path's cost.
-std::uint64_t octile(int dx, int dy) {
+std::uint64_t octile(int dx, int dy, std::uint64_t straight, std::uint64_t diagonal_step) {
   const auto ax = static_cast<std::uint64_t>(std::abs(dx));
   const auto ay = static_cast<std::uint64_t>(std::abs(dy));
   const std::uint64_t diagonal = std::min(ax, ay);
-  return fixed(kDiagonal) * diagonal + fixed(kStraight) * (std::max(ax, ay) - diagonal);
+  return diagonal_step * diagonal + straight * (std::max(ax, ay) - diagonal);
 }
 
 Status outside_message(const char* which, const Pose2D& pose, const Costmap& costmap) {
@@ -126,20 +126,25 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   };
   const std::uint32_t start_index = index_of(sx, sy);
   const std::uint32_t goal_index = index_of(gx, gy);
-  // How far a cell is off the straight start-goal line (twice the triangle's area, in cells²).
+  // How far a cell is off the straight start-goal line (twice the triangle's area, in cells²;
+  // below 2^28 within the map-cell limit, saturated beyond: it only orders ties).
   const auto off_line = [&](int x, int y) {
     const std::int64_t cross = static_cast<std::int64_t>(x - sx) * (gy - sy) - static_cast<std::int64_t>(y - sy) * (gx - sx);
-    return static_cast<std::uint64_t>(cross < 0 ? -cross : cross);
+    const auto magnitude = static_cast<std::uint64_t>(cross < 0 ? -cross : cross);
+    return static_cast<std::uint32_t>(std::min<std::uint64_t>(magnitude, UINT32_MAX));
   };
+  const auto heap_order = [](const OpenEntry& a, const OpenEntry& b) { return worse(a, b); };
   const auto push = [&](std::uint64_t f, std::uint64_t g, std::uint32_t index, int x, int y) {
-    open_.push_back({f, off_line(x, y), g, index});
-    std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) { return worse(a, b); });
+    open_.push_back({f, g, off_line(x, y), index});
+    std::push_heap(open_.begin(), open_.end(), heap_order);
   };
+  const std::uint64_t free_straight = fixed(kStraight);  // the heuristic's steps (a free cell's)
+  const std::uint64_t free_diagonal = fixed(kDiagonal);
 
   g_[start_index] = 0;
   parent_[start_index] = start_index;
   seen_[start_index] = generation_;
-  push(octile(gx - sx, gy - sy), 0, start_index, sx, sy);
+  push(octile(gx - sx, gy - sy, free_straight, free_diagonal), 0, start_index, sx, sy);
 
   // Neighbour offsets: 4 orthogonal, then 4 diagonal (fixed order for determinism).
   static constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
@@ -147,7 +152,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   long expanded = 0;
   bool found = false;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) { return worse(a, b); });
+    std::pop_heap(open_.begin(), open_.end(), heap_order);
     const OpenEntry current = open_.back();
     open_.pop_back();
     if (closed_[current.index] == generation_ || current.g > g_[current.index]) continue;  // stale entry
@@ -173,7 +178,7 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
       seen_[next] = generation_;
       g_[next] = g;
       parent_[next] = current.index;
-      push(g + octile(gx - nx, gy - ny), g, next, nx, ny);
+      push(g + octile(gx - nx, gy - ny, free_straight, free_diagonal), g, next, nx, ny);
     }
   }
   if (statistics != nullptr) statistics->expanded_cells = expanded;
@@ -197,10 +202,10 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
   }
   path.back() = goal;
   double cost_cells = 0.0;  // the step costs in cells, exact (the search compared them rounded)
+  const auto width = static_cast<std::uint32_t>(size_x);
   for (std::size_t i = 1; i < cell_path_.size(); ++i) {
     const std::uint32_t a = cell_path_[i - 1];
     const std::uint32_t b = cell_path_[i];
-    const auto width = static_cast<std::uint32_t>(size_x);
     const bool diagonal = a % width != b % width && a / width != b / width;
     cost_cells += (diagonal ? std::numbers::sqrt2 : 1.0) * step_factor_[cells[cell_path_[i]]];
   }

@@ -14,8 +14,9 @@
 // Search (Hart, Nilsson, Raphael 1968, "A Formal Basis for the Heuristic Determination of Minimum
 // Cost Paths"): the heuristic is the octile distance, the exact cost of an 8-connected path on free
 // cells, hence admissible and consistent because every step factor is >= 1; the returned path is
-// optimal for the step costs above. A diagonal move is not allowed between two blocked orthogonal
-// neighbours (it would squeeze through a gap of zero width); passing one blocked corner is.
+// optimal for the step costs above (rounded to 1/65536 cell, see below). A diagonal move is not
+// allowed between two blocked orthogonal neighbours (it would squeeze through a gap of zero
+// width); passing one blocked corner is.
 //
 // Ties: costs are added and compared in fixed point (1/65536 cell; step costs and heuristic
 // rounded alike, so the heuristic stays consistent), so every path of a band of equal-cost paths
@@ -54,10 +55,10 @@ class AStarPlanner final : public GlobalPlanner {
               PlanStatistics* statistics) override;
 
  private:
-  struct OpenEntry {
+  struct OpenEntry {  // 24 bytes: the open list may hold one per cell
     std::uint64_t f = 0;
-    std::uint64_t off_line = 0;  // |cross product| of (cell - start) and (goal - start)
     std::uint64_t g = 0;
+    std::uint32_t off_line = 0;  // |cross product| of (cell - start) and (goal - start), saturated
     std::uint32_t index = 0;
   };
   // Heap order: true when `a` should be expanded after `b`.

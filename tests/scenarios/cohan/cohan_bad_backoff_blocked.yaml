@@ -3,16 +3,17 @@
 # the room beyond the open end; a cooperative `conflict_aware` human (InHuS-like) walks in towards the
 # dead end, comes up to the robot and waits for it (it never steps aside and cannot pass). Left and
 # right are walls at every distance searched behind the robot, and behind it is the end wall, so the
-# backoff finds no free side. Expected (cohan_modes README, "Behaviour on bad input"): DualBand, stuck
-# beside the still human (VelObs), Backoff with both sides blocked: the step behind, into the 0.66 m
-# of floor left (measured: "to (0.52, 3.00) behind" at 7.1 s), and waiting there;
-# backoff_timeout (30 s) ends it, the robot is stuck again; the run ends on its timeout: success false,
+# backoff finds no free pose. Expected (cohan_modes README, "Behaviour on bad input"): DualBand, stuck
+# beside the still human (VelObs), Backoff with "left, right and behind are blocked, waiting in place"
+# (hateb_scenarios_test `CohanBadInput` checks the event), backoff_timeout (30 s) ends it, the robot
+# is stuck again; the run ends on its timeout: success false,
 # no contact, the robot keeps its distance, the mode always one of the four, commands within the limits.
 #
-# obstacle_sigma 0.1 (default 0.2): with the default wall force the human, standing between the walls
-# of the 1.1 m corridor, oscillates sideways (vy +-0.15 m/s, 0.2 s period), the tracker reports it as
-# walking (> moving_speed 0.1 m/s), the stuck detection never fires and the test never reaches Backoff
-# (see the report of this test's issue; with the default and this start the robot also hits a wall).
+# obstacle_sigma 0.1 (default 0.2): with the default wall force a human standing between the walls
+# of the 1.1 m corridor oscillates sideways (vy +-0.15 m/s, 0.2 s period) and the tracker may report
+# it as walking (> moving_speed 0.1 m/s). Measured 2026-12-17 from the start (1.0, 3.0): the stuck
+# detection never fired, the test never reached Backoff and the robot hit a wall; from this start
+# with today's planner the default reaches Backoff too (2026-12-24), but 0.1 keeps the human still.
 hanav_scenario: 1
 name: cohan_bad_backoff_blocked
 description: A human blocks the robot at the end of a dead-end corridor; no backoff pose is free.
@@ -27,7 +28,8 @@ world:
 
 robot:
   profile: pr2
-  start: [1.0, 3.0, 0.0]          # 0.66 m of floor behind its footprint
+  start: [0.9, 3.0, 0.0]          # 0.56 m of floor behind its footprint; from 1.0 (0.66 m) the robot,
+                                  # stuck a little farther in, found the step behind free (2026-12-24)
   goal: [10.5, 3.0, 0.0]          # in the room beyond the open end
 
 humans:
@@ -41,7 +43,7 @@ humans:
 run:
   pipeline: ../../../configs/pipelines/cohan.yaml
   sim_dt: 0.05
-  timeout: 40.0                   # Backoff from 7.1 s; its 30 s timeout falls inside the run
+  timeout: 40.0                   # Backoff from ~7 s; its 30 s timeout falls inside the run
   seed: 1
 
 expect:
