@@ -45,6 +45,38 @@ struct LiveStats {
   double goal_reached_at = -1.0;
 };
 
+// Failed cycles on the log, at most one line a second (10 Hz of the same failure would drown
+// it): the first failure after a success or of another code at once, then the repeats counted.
+class FailureLog {
+ public:
+  void observe(double t, const Status& status) {
+    if (status) {
+      if (failing_) log::info("live: {:.1f} s: cycles ok again after {} failed", t, run_);
+      failing_ = false;
+      run_ = 0;
+      unreported_ = 0;
+      return;
+    }
+    ++run_;
+    ++unreported_;
+    if (failing_ && status.code() == code_ && t - reported_at_ < 1.0) return;
+    log::warn("live: {:.1f} s: cycle failed{}: {} ({})", t,
+              unreported_ > 1 ? fmt::format(" ({} since the last report)", unreported_) : std::string(), status.message(),
+              to_string(status.code()));
+    failing_ = true;
+    code_ = status.code();
+    reported_at_ = t;
+    unreported_ = 0;
+  }
+
+ private:
+  bool failing_ = false;
+  StatusCode code_ = StatusCode::kOk;
+  double reported_at_ = 0.0;
+  long run_ = 0;         // failed cycles in a row
+  long unreported_ = 0;  // failed cycles since the last line
+};
+
 }  // namespace
 
 int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
@@ -120,6 +152,7 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
   Clock::time_point last_step = t0;
   long k = 0;
   std::string end = "stopped";
+  FailureLog failures;
   while (true) {
     if (g_signal != 0) {
       end = g_signal == SIGINT ? "SIGINT" : "SIGTERM";
@@ -163,6 +196,7 @@ int run_live(const GlobalOptions& options, const LiveCommandOptions& live) {
     ++stats.cycles;
     ++stats.periods;
     if (!result.status) ++stats.failed_cycles;
+    failures.observe(t, result.status);
     if (!runner->source_report().empty()) ++stats.source_faults;
     const Clock::time_point done = Clock::now();
     stats.cycle_ms.add(std::chrono::duration<double, std::milli>(done - start).count());

@@ -151,6 +151,21 @@ TEST(Cli, LiveDrivesASimulatedBaseOnTheWallClock) {
   EXPECT_NE(missing.out.find("missing_pipeline.yaml"), std::string::npos) << missing.out;
 }
 
+// A failing cycle in `hanav live` is logged with its reason, at most about once a second with the
+// repeats counted (a goal in a wall fails every cycle: 25 cycles in 2.5 s give 3 lines, not 25).
+TEST(Cli, LiveLogsFailedCyclesWithTheirReasonRateLimited) {
+  const Result r = run("live " + std::string(HANAV_SOURCE_DIR) +
+                       "/configs/pipelines/cohan.yaml --start 1.5 2.0 0 --goal 3.975 0.025 0 --duration 2.5");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  const std::string line = "cycle failed";
+  std::size_t lines = 0;
+  for (std::size_t at = r.out.find(line); at != std::string::npos; at = r.out.find(line, at + 1)) ++lines;
+  EXPECT_GE(lines, 2u) << r.out;
+  EXPECT_LE(lines, 4u) << r.out;
+  EXPECT_NE(r.out.find("is in an obstacle"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("since the last report)"), std::string::npos) << r.out;
+}
+
 TEST(Cli, PlanFindsAPathOnTheAdreamMap) {
   const fs::path svg = fs::path(::testing::TempDir()) / "cli_adream.svg";
   const fs::path csv = fs::path(::testing::TempDir()) / "cli_adream.csv";
