@@ -117,10 +117,7 @@ PredictorRun run_with_predictor(const std::string& predictor, const std::string&
   return r;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using hanav::testing::read_text;
 
 TEST(HatebPredictors, EveryPredictorDrivesTheCrossingAndGoalBayesFindsTheGoal) {
   for (const char* name : {"velocity", "external", "behind"}) {
@@ -131,7 +128,7 @@ TEST(HatebPredictors, EveryPredictorDrivesTheCrossingAndGoalBayesFindsTheGoal) {
     const PredictorRun r =
         run_with_predictor(name, std::string(name) == "behind" ? "--set expect.min_human_distance=0.9" : "");
     EXPECT_EQ(r.exit_code, 0) << name << "\n" << r.out;
-    EXPECT_EQ(read_file(r.folder / "beliefs.csv"), "t,human,goal_x,goal_y,probability\n") << name;
+    EXPECT_EQ(read_text(r.folder / "beliefs.csv"), "t,human,goal_x,goal_y,probability\n") << name;
   }
   // Decoy goals to the sides of the human's way (it walks from (6.5, 0.5) to (6.5, 11)).
   const PredictorRun goal = run_with_predictor(
@@ -157,10 +154,10 @@ TEST(HatebPredictors, EveryPredictorDrivesTheCrossingAndGoalBayesFindsTheGoal) {
   EXPECT_GT(late_rows, 10);
   EXPECT_EQ(late_sure, late_rows) << "after 2 s of walking the posterior is not on the human's goal";
   for (const auto& [t, sum] : total) EXPECT_NEAR(sum, 1.0, 1e-5) << t;  // beliefs.csv has 6 decimals
-  EXPECT_NE(read_file(goal.folder / "beliefs.svg").find("goal (6.5, 11.0)"), std::string::npos);
+  EXPECT_NE(read_text(goal.folder / "beliefs.svg").find("goal (6.5, 11.0)"), std::string::npos);
   // Another prediction, another plan.
-  EXPECT_NE(read_file(fs::path(::testing::TempDir()) / "hateb_predictor_behind" / "plans.csv"),
-            read_file(fs::path(::testing::TempDir()) / "hateb_predictor_velocity" / "plans.csv"));
+  EXPECT_NE(read_text(fs::path(::testing::TempDir()) / "hateb_predictor_behind" / "plans.csv"),
+            read_text(fs::path(::testing::TempDir()) / "hateb_predictor_velocity" / "plans.csv"));
 }
 
 TEST(HatebPredictors, TheReportShowsTheGoalPosteriors) {
@@ -170,7 +167,7 @@ TEST(HatebPredictors, TheReportShowsTheGoalPosteriors) {
                            "/configs/pipelines/hateb_local.yaml --repetitions 1"
                            " --set pipeline.nodes.local_planner.params.predictor=goal --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const std::string html = read_file(out / "report.html");
+  const std::string html = read_text(out / "report.html");
   EXPECT_NE(html.find("runs/open_space_crossing/hateb_local/seed_1/beliefs.svg"), std::string::npos);
   EXPECT_NE(html.find("goal posteriors"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/hateb_local/seed_1/beliefs.svg"));
@@ -316,7 +313,7 @@ TEST(CohanBadInput, CommandsStayWithinTheLimitsTheModeIsDefinedAndTheRunEnds) {
       ++rows;
     }
     EXPECT_GT(rows, 100) << name;
-    const std::string events = read_file(out / "events.csv");
+    const std::string events = read_text(out / "events.csv");
     EXPECT_NE(events.find(",end,,"), std::string::npos) << name;
     // Humans inside the footprint: the robot still plans its way out and reaches the goal (a
     // standing human's layer `body` must not wall it in).

@@ -22,7 +22,7 @@ const std::string kEval = "eval " + kSource + "/configs/scenarios/open_space.yam
                           "/configs/scenarios/narrow_passage.yaml --pipeline " + kSource +
                           "/configs/pipelines/teb_baseline.yaml --repetitions 2 --jobs 2";
 
-std::string read(const fs::path& p) { return hanav::testing::read_text(p); }
+using hanav::testing::read_text;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("shards_" + name);
@@ -32,7 +32,7 @@ fs::path scratch(const std::string& name) {
 
 // summary.json without the wall-clock columns.
 nlohmann::json simulated(const fs::path& summary) {
-  nlohmann::json records = nlohmann::json::parse(read(summary));
+  nlohmann::json records = nlohmann::json::parse(read_text(summary));
   for (auto& r : records)
     for (const char* key : {"cycle_ms_median", "cycle_ms_p95", "cycle_ms_p99", "cycle_ms_max"}) r.erase(key);
   return records;
@@ -69,7 +69,7 @@ TEST_F(EvalShards, FourShardsMergedGiveTheUnshardedSummary) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(simulated(out / "summary.json"), simulated(*full_ / "summary.json"));
   // summary.md too: the Table I table (the second table carries the cycle times) and the humans.
-  const std::string a = read(out / "summary.md"), b = read(*full_ / "summary.md");
+  const std::string a = read_text(out / "summary.md"), b = read_text(*full_ / "summary.md");
   const std::string second = "| Scenario | Pipeline | Path efficiency";
   ASSERT_NE(a.find(second), std::string::npos);
   EXPECT_EQ(a.substr(0, a.find(second)), b.substr(0, b.find(second)));
@@ -77,7 +77,7 @@ TEST_F(EvalShards, FourShardsMergedGiveTheUnshardedSummary) {
   EXPECT_NE(a.find("## Simulated humans"), std::string::npos);
   // The run folders are in the output (linked), with the report pointing at them.
   EXPECT_TRUE(fs::exists(out / "runs/narrow_passage/teb_baseline/seed_2/player.html"));
-  EXPECT_NE(read(out / "report.html").find("runs/open_space/teb_baseline/seed_1/trajectory.svg"), std::string::npos);
+  EXPECT_NE(read_text(out / "report.html").find("runs/open_space/teb_baseline/seed_1/trajectory.svg"), std::string::npos);
   // Merging in place: the shards wrote into one shared folder.
   const fs::path shared = scratch("shared");
   for (int k = 1; k <= 4; ++k) fs::copy(shard_dir(k), shared, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
@@ -93,10 +93,10 @@ TEST_F(EvalShards, FourShardsMergedGiveTheUnshardedSummary) {
   for (const auto& e : fs::recursive_directory_iterator(linked / "runs"))
     if (e.path().filename() == "steps.csv") steps = fs::relative(e.path(), linked).string();
   ASSERT_FALSE(steps.empty());
-  const std::string before = read(out2 / steps);
+  const std::string before = read_text(out2 / steps);
   ASSERT_EQ(run_hanav(kEval + " --set run.timeout=8 --shard 1/4 --out " + linked.string() + " 2>/dev/null").exit_code, 0);
-  EXPECT_NE(read(linked / steps), before);  // the shard's own file is the new run's
-  EXPECT_EQ(read(out2 / steps), before);    // the merged one kept its bytes
+  EXPECT_NE(read_text(linked / steps), before);  // the shard's own file is the new run's
+  EXPECT_EQ(read_text(out2 / steps), before);    // the merged one kept its bytes
 }
 
 TEST_F(EvalShards, RunsThatWouldShareAFolderAreRefusedBeforeAnythingRuns) {
@@ -108,7 +108,7 @@ TEST_F(EvalShards, RunsThatWouldShareAFolderAreRefusedBeforeAnythingRuns) {
   // A manifest naming a folder outside runs/ is refused (it could make merge delete elsewhere).
   const fs::path evil = scratch("evil");
   fs::copy(shard_dir(3), evil, fs::copy_options::recursive);
-  std::string manifest = read(evil / "shard_3_of_4.json");
+  std::string manifest = read_text(evil / "shard_3_of_4.json");
   const std::size_t at = manifest.find("\"folder\": \"runs/");
   ASSERT_NE(at, std::string::npos);
   manifest.replace(at, 16, "\"folder\": \"runs/../../");
@@ -136,7 +136,7 @@ TEST_F(EvalShards, MissingDoubledAndForeignShardsAreRefusedByName) {
   EXPECT_NE(r.out.find("--set run.timeout=50"), std::string::npos) << r.out;
   const fs::path old = scratch("old_version");
   fs::copy(shard_dir(3), old, fs::copy_options::recursive);
-  std::string manifest = read(old / "shard_3_of_4.json");
+  std::string manifest = read_text(old / "shard_3_of_4.json");
   manifest.replace(manifest.find("\"hanav_version\": \""), 18, "\"hanav_version\": \"0.0.9-");
   std::ofstream(old / "shard_3_of_4.json") << manifest;
   r = run_hanav("eval --merge" + shards({1, 2, 4}) + " " + old.string() + " --out " + out.string());
@@ -181,7 +181,7 @@ TEST_F(EvalShards, ResumeRunsOnlyWhatDidNotFinish) {
   EXPECT_NE(r.out.find("3 of 4 runs complete from before, 1 to run"), std::string::npos) << r.out;
   EXPECT_EQ(fs::last_write_time(finished), before);  // not run again
   EXPECT_TRUE(fs::exists(killed / "record.json"));
-  EXPECT_EQ(read(killed / "steps.csv"), read(*full_ / "runs/narrow_passage/teb_baseline/seed_1/steps.csv"));
+  EXPECT_EQ(read_text(killed / "steps.csv"), read_text(*full_ / "runs/narrow_passage/teb_baseline/seed_1/steps.csv"));
   EXPECT_EQ(simulated(dir / "summary.json"), simulated(*full_ / "summary.json"));
   // Everything complete: nothing runs.
   const auto again = run_hanav(kEval + " --resume --out " + dir.string());

@@ -167,10 +167,7 @@ TEST(Robustness, ABlockMadeBySetIsLocatedAtTheSetArgument) {
   EXPECT_EQ(m.out.find("cohan.yaml: error"), std::string::npos) << "no error without a place: " << m.out;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using hanav::testing::read_text;
 
 // The last row of steps.csv: t,x,y,theta,vx,vy,omega,cmd_vx,cmd_vy,cmd_omega,mode.
 std::string last_step(const fs::path& out) {

@@ -17,7 +17,7 @@ using hanav::testing::run_hanav;
 const std::string kSource = HANAV_SOURCE_DIR;
 const std::string kOpenSpace = kSource + "/configs/scenarios/open_space.yaml";
 
-std::string read(const fs::path& p) { return hanav::testing::read_text(p); }
+using hanav::testing::read_text;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("cli_run_" + name);
@@ -34,14 +34,14 @@ TEST(RunCommand, HoldsTheOpenSpaceExpectationsAndWritesItsFiles) {
   for (const char* f : {"steps.csv", "humans.csv", "events.csv", "timing.csv", "plans.csv", "global_plan.csv", "costmaps.csv",
                         "metrics.json", "run.json", "map.png", "player.html", "timeseries.svg", "trajectory.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  const nlohmann::json run = nlohmann::json::parse(read(out / "run.json"));
+  const nlohmann::json run = nlohmann::json::parse(read_text(out / "run.json"));
   EXPECT_EQ(run["scenario"], "open_space");
   EXPECT_EQ(run["end"], "goal_reached");
   EXPECT_GT(run["map"]["size_x"].get<int>(), 0);
   // `hanav view` writes the same page again; a folder that is not a run is refused (exit 2).
   const auto view = run_hanav("view " + out.string() + " --out " + (out / "again.html").string());
   EXPECT_EQ(view.exit_code, 0) << view.out;
-  EXPECT_EQ(read(out / "again.html"), read(out / "player.html"));
+  EXPECT_EQ(read_text(out / "again.html"), read_text(out / "player.html"));
   const fs::path not_a_run = scratch("not_a_run");
   fs::create_directories(not_a_run);
   const auto refused = run_hanav("view " + not_a_run.string() + " 2>&1");
@@ -50,11 +50,11 @@ TEST(RunCommand, HoldsTheOpenSpaceExpectationsAndWritesItsFiles) {
   // --snapshots writes snapshots.svg beside the others, and needs --out.
   const auto snap = run_hanav("run " + kOpenSpace + " --out " + out.string() + " --snapshots 1,2.5");
   EXPECT_EQ(snap.exit_code, 0) << snap.out;
-  EXPECT_NE(read(out / "snapshots.svg").find(">2.5 s</text>"), std::string::npos);
+  EXPECT_NE(read_text(out / "snapshots.svg").find(">2.5 s</text>"), std::string::npos);
   const auto no_out = run_hanav("run " + kOpenSpace + " --snapshots 1 2>&1");
   EXPECT_EQ(no_out.exit_code, 2) << no_out.out;
   EXPECT_NE(no_out.out.find("--snapshots needs --out"), std::string::npos) << no_out.out;
-  const nlohmann::json m = nlohmann::json::parse(read(out / "metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(read_text(out / "metrics.json"));
   EXPECT_EQ(m["collisions"], 0);
   EXPECT_GT(m["path_length"].get<double>(), 8.0);
 }
@@ -65,10 +65,10 @@ TEST(RunCommand, SameSeedGivesTheSameLogByteForByte) {
   ASSERT_EQ(run_hanav("run " + kOpenSpace + " --seed 4 --out " + b.string()).exit_code, 0);
   ASSERT_EQ(run_hanav("run " + kOpenSpace + " --seed 5 --out " + c.string()).exit_code, 0);
   for (const char* f : {"steps.csv", "humans.csv", "events.csv", "plans.csv", "global_plan.csv", "costmaps.csv", "run.json"}) {
-    EXPECT_EQ(read(a / f), read(b / f)) << f;
-    EXPECT_FALSE(read(a / f).empty()) << f;
+    EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+    EXPECT_FALSE(read_text(a / f).empty()) << f;
   }
-  EXPECT_NE(read(a / "steps.csv"), read(c / "steps.csv"));  // the tracker noise differs per seed
+  EXPECT_NE(read_text(a / "steps.csv"), read_text(c / "steps.csv"));  // the tracker noise differs per seed
 }
 
 TEST(RunCommand, ExitsOneWhenAnExpectationFails) {
@@ -121,12 +121,12 @@ TEST(EvalCommand, RepetitionsAndPipelinesMakeOneRecordEachWithTheMetricKeys) {
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"));
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_blind/seed_2/trajectory.svg"));
   EXPECT_TRUE(fs::exists(out / "runs/open_space_crossing/teb_blind/seed_2/player.html"));
-  const std::string html = read(out / "report.html");
+  const std::string html = read_text(out / "report.html");
   EXPECT_NE(html.find("runs/open_space_crossing/teb_baseline/seed_1/timeseries.svg"), std::string::npos);
   EXPECT_NE(html.find("href=\"runs/open_space_crossing/teb_baseline/seed_1/player.html\""), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);  // opens with no network
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  const std::string summary = read(out / "summary.md");
+  const std::string summary = read_text(out / "summary.md");
   EXPECT_NE(summary.find("| Scenario | Pipeline | Success | Collisions | Path Length (m)"), std::string::npos);
   // Beside the table: the humans it was measured against, model and parameters (defaults filled in).
   const std::size_t humans = summary.find("## Simulated humans");

@@ -201,14 +201,6 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
     path[i] = {p.x, p.y, 0.0};
   }
   path.back() = goal;
-  double cost_cells = 0.0;  // the step costs in cells, exact (the search compared them rounded)
-  const auto width = static_cast<std::uint32_t>(size_x);
-  for (std::size_t i = 1; i < cell_path_.size(); ++i) {
-    const std::uint32_t a = cell_path_[i - 1];
-    const std::uint32_t b = cell_path_[i];
-    const bool diagonal = a % width != b % width && a / width != b / width;
-    cost_cells += (diagonal ? std::numbers::sqrt2 : 1.0) * step_factor_[cells[cell_path_[i]]];
-  }
   double length = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double dx = path[i + 1].x - path[i].x;
@@ -217,6 +209,14 @@ Status AStarPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pos
     length += std::hypot(dx, dy);
   }
   if (statistics != nullptr) {
+    double cost_cells = 0.0;  // the step costs in cells, exact (the search compared them rounded)
+    const auto width = static_cast<std::uint32_t>(size_x);
+    for (std::size_t i = 1; i < cell_path_.size(); ++i) {
+      const std::uint32_t a = cell_path_[i - 1];
+      const std::uint32_t b = cell_path_[i];
+      const bool diagonal = a % width != b % width && a / width != b / width;
+      cost_cells += (diagonal ? std::numbers::sqrt2 : 1.0) * step_factor_[cells[b]];
+    }
     statistics->cost = cost_cells * costmap.resolution();
     statistics->length_m = length;
   }
